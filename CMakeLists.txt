@@ -1,0 +1,55 @@
+# packFoam: DEM packing of polydisperse micro-spheres (see README.md, doc/).
+cmake_minimum_required(VERSION 3.18)
+project(packFoam VERSION 0.1.0 LANGUAGES CXX)
+
+option(PACKFOAM_OPENMP   "Build with OpenMP threading"                         ON)
+option(PACKFOAM_SINGLE   "Single precision for relative quantities (positions stay double)" OFF)
+option(PACKFOAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviourSanitizer" OFF)
+option(PACKFOAM_MPI      "Reserved for MPI domain decomposition (not implemented)" OFF)
+option(PACKFOAM_TESTS    "Build unit and case tests"                            ON)
+option(PACKFOAM_BENCHMARKS "Build Google Benchmark programs"                    ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(PACKFOAM_MPI)
+  message(FATAL_ERROR "PACKFOAM_MPI: MPI domain decomposition is not implemented yet")
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(PACKFOAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Git hash for provenance in banners and written files.
+execute_process(COMMAND git rev-parse --short HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE PACKFOAM_GIT_HASH
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PACKFOAM_GIT_HASH)
+  set(PACKFOAM_GIT_HASH "unknown")
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+if(PACKFOAM_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+# Where #includeEtc looks when PACKFOAM_ETC is not set in the environment.
+set(PACKFOAM_ETC_DIR "${CMAKE_SOURCE_DIR}/etc")
+
+add_subdirectory(libsrc)
+add_subdirectory(applications)
+
+if(PACKFOAM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+add_library(packFoamCore error.C messageStream.C version.C fileOps.C)
+target_include_directories(packFoamCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(packFoamCore PRIVATE PACKFOAM_GIT_HASH="${PACKFOAM_GIT_HASH}"
+  PACKFOAM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(packFoamCore PUBLIC Eigen3::Eigen)
+if(PACKFOAM_SINGLE)
+  target_compile_definitions(packFoamCore PUBLIC PACKFOAM_SINGLE=1)
+endif()
+if(PACKFOAM_OPENMP)
+  target_link_libraries(packFoamCore PUBLIC OpenMP::OpenMP_CXX)
+  target_compile_definitions(packFoamCore PUBLIC PACKFOAM_OPENMP=1)
+endif()
