@@ -1,0 +1,63 @@
+// One contact, computed once as shared geometry, then handed to the sub-models in a fixed
+// order (normal, tangential, rolling), as LAMMPS GRANULAR does.
+//
+// Conventions (PHYSICS.md section 1, the paper's Eq 1-6):
+//   n       unit normal from j to i
+//   deltaN  overlap Ri + Rj - |ri - rj| (Eq 4), > 0 in contact                 [m]
+//   R       effective radius Ri Rj / (Ri + Rj); a wall is Rj -> inf: R = Ri     [m]
+//   vij     vi - vj                                                              [m/s]
+// The contact point of i lies at ri - Ri n, that of j at rj + Rj n, so the velocity of
+// i's surface relative to j's at the contact is
+//   vc = vij + n x (Ri omega_i + Rj omega_j)
+// (the paper's Eq 6 integrand; tested by the 5/7 sliding-to-rolling test, not by eye).
+#pragma once
+
+#include "primitives.H"
+
+namespace packFoam
+{
+
+struct ContactGeometry
+{
+    vector n = vector::Zero();
+    scalar deltaN = 0;
+    scalar Ri = 0;
+    scalar Rj = 0; // 0 for a wall (it does not spin)
+    scalar effectiveRadius = 0;
+    vector vij = vector::Zero();
+    vector omegaI = vector::Zero();
+    vector omegaJ = vector::Zero();
+    scalar inertiaI = 0; // [kg m^2], for the rolling regularisation
+    scalar inertiaJ = 0; // 0 for a wall
+
+    // Normal component of vij (negative when approaching): d(deltaN)/dt = -vn.
+    scalar vn() const { return vij.dot(n); }
+    // Relative velocity of the surfaces at the contact point, tangential part.
+    vector tangentialVelocity() const
+    {
+        const vector vc = vij + n.cross(Ri * omegaI + Rj * omegaJ);
+        return vc - vc.dot(n) * n;
+    }
+};
+
+// What a contact does to its two bodies.
+struct ContactResult
+{
+    vector forceOnI = vector::Zero();  // j's force on i; i's on j is the opposite
+    vector torqueOnI = vector::Zero();
+    vector torqueOnJ = vector::Zero();
+    scalar normalForce = 0;            // |Fn| after the no-attraction clamp [N]
+    bool sliding = false;
+};
+
+// Coefficients of one species pair (or species-wall), precomputed at start-up.
+struct PairCoefficients
+{
+    scalar E = 0;              // pair elastic modulus (Eq 7, see material.H)       [Pa]
+    scalar gammaN = 0;         // normal dissipative constant (Eq 3)                 [s]
+    scalar mu = 0;             // Coulomb friction coefficient gammaT (Eq 5)         [-]
+    scalar deltaMaxFactor = 0; // mu (2 - xi) / (2 (1 - xi)) (Eq 8)                  [-]
+    scalar rolling = 0;        // muR [-] (constantTorque) or gammaR [s] (viscous)
+};
+
+} // namespace packFoam

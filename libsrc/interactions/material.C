@@ -1,0 +1,29 @@
+#include "material.H"
+#include "dictionary.H"
+
+namespace packFoam
+{
+
+Material Material::fromDict(const Dictionary& d)
+{
+    Material m;
+    m.rho = d.getDimensioned<scalar>("rho", dimDensity);
+    m.Y = d.getDimensioned<scalar>("Y", dimPressure);
+    m.xi = d.found("xi") ? d.get<scalar>("xi") : d.get<scalar>("nu");
+    if (!(m.rho > 0)) d.fail("rho", "density must be positive");
+    if (!(m.Y > 0)) d.fail("Y", "Young's modulus must be positive");
+    if (!(m.xi > -1 && m.xi < 0.5)) d.fail(d.found("xi") ? "xi" : "nu", "Poisson ratio must lie in (-1, 0.5)");
+    return m;
+}
+
+scalar pairModulus(const Material& a, const Material& b)
+{
+    const scalar inverseEStar = (1 - a.xi * a.xi) / a.Y + (1 - b.xi * b.xi) / b.Y;
+    return 2 / inverseEStar;
+}
+
+scalar pairPoisson(const Material& a, const Material& b) { return 0.5 * (a.xi + b.xi); }
+
+scalar deltaMaxFactor(scalar mu, scalar xi) { return mu * (2 - xi) / (2 * (1 - xi)); }
+
+} // namespace packFoam

@@ -1,0 +1,65 @@
+// Rolling resistance: the torque term of the paper's Eq 2, -gammaR Ri |Fn| omega_i, read
+// two ways (PHYSICS.md section 1: as printed it is not a torque for a dimensionless 0.002).
+// The paper uses each particle's own omega_i, not the relative rolling velocity; so does
+// packFoam (noted in doc/physics.md). Each contact adds the term to both particles.
+//
+//   constantTorque:  T_i = -muR Ri |Fn| omega_i / max(|omega_i|, omegaC)    muR [-]
+//       the usual "type A" model. Below omegaC it is viscous so that it cannot flip the
+//       spin within a step: omegaC = 6 muR Ri |Fn| dt / I_i makes the linearised decay
+//       rate 1/(6 dt) per contact, stable for up to 12 simultaneous contacts.
+//   viscous:         T_i = -gammaR Ri |Fn| omega_i                         gammaR [s]
+//       the paper's formula read literally with gammaR in seconds.
+//   none:            no torque.
+// Coefficients: rolling { type constantTorque; constantTorqueCoeffs { muR 0.002; } }
+#pragma once
+
+#include "contact.H"
+
+#include <algorithm>
+#include <cmath>
+
+namespace packFoam
+{
+
+struct NoRolling
+{
+    static constexpr const char* typeName = "none";
+    inline void torque(const PairCoefficients&, const ContactGeometry&, scalar, scalar,
+                       ContactResult&) const
+    {}
+};
+
+struct ConstantTorqueRolling
+{
+    static constexpr const char* typeName = "constantTorque";
+
+    inline void torque(const PairCoefficients& c, const ContactGeometry& g, scalar normalForce,
+                       scalar dt, ContactResult& r) const
+    {
+        r.torqueOnI += term(c.rolling, g.Ri, g.inertiaI, g.omegaI, normalForce, dt);
+        if (g.inertiaJ > 0) r.torqueOnJ += term(c.rolling, g.Rj, g.inertiaJ, g.omegaJ, normalForce, dt);
+    }
+
+    static vector term(scalar muR, scalar R, scalar inertia, const vector& omega, scalar Fn, scalar dt)
+    {
+        const scalar magnitude = muR * R * Fn;
+        const scalar omegaC = 6 * magnitude * dt / inertia;
+        const scalar w = omega.norm();
+        const scalar scale = std::max(w, omegaC);
+        return scale > 0 ? vector(-magnitude / scale * omega) : vector(vector::Zero());
+    }
+};
+
+struct ViscousRolling
+{
+    static constexpr const char* typeName = "viscous";
+
+    inline void torque(const PairCoefficients& c, const ContactGeometry& g, scalar normalForce,
+                       scalar, ContactResult& r) const
+    {
+        r.torqueOnI -= c.rolling * g.Ri * normalForce * g.omegaI;
+        if (g.inertiaJ > 0) r.torqueOnJ -= c.rolling * g.Rj * normalForce * g.omegaJ;
+    }
+};
+
+} // namespace packFoam

@@ -1,0 +1,74 @@
+// Tangential contact force: the paper's Mindlin-Deresiewicz law (Eq 5, 6, 8).
+//
+//   deltaT = integral over the contact of the tangential surface velocity (Eq 6)
+//   deltaMax = mu (2 - xi) / (2 (1 - xi)) deltaN                            (Eq 8)
+//   |Ft| = mu |Fn| [1 - (1 - |deltaT|/deltaMax)^(3/2)], opposing deltaT     (Eq 5)
+//   |deltaT| >= deltaMax: sliding, |Ft| = mu |Fn|, deltaT held at deltaMax.
+//
+// deltaT is contact history. Each step it is first turned back into the current tangent
+// plane (magnitude kept: the pair may have rotated), then advanced by vt dt, with vt the
+// half-step velocity of velocity Verlet (midpoint rule, second order).
+// Coefficients: tangential { type mindlinDeresiewicz; mindlinDeresiewiczCoeffs { mu 0.3; } }
+// Units: SI; mu dimensionless.
+#pragma once
+
+#include "contact.H"
+
+#include <cmath>
+
+namespace packFoam
+{
+
+struct MindlinDeresiewicz
+{
+    static constexpr const char* typeName = "mindlinDeresiewicz";
+
+    // Updates deltaT, returns the tangential force on i; sets `sliding`.
+    inline vector force(const PairCoefficients& c, const ContactGeometry& g, scalar normalForce,
+                        scalar dt, vector& deltaT, bool& sliding) const
+    {
+        // Rotate the history into the current tangent plane, keeping its length.
+        const scalar length = deltaT.norm();
+        if (length > 0)
+        {
+            deltaT -= deltaT.dot(g.n) * g.n;
+            const scalar projected = deltaT.norm();
+            deltaT *= projected > 0 ? length / projected : scalar(0);
+        }
+        deltaT += g.tangentialVelocity() * dt;
+
+        const scalar deltaMax = c.deltaMaxFactor * g.deltaN;
+        const scalar d = deltaT.norm();
+        sliding = false;
+        if (d <= 0 || deltaMax <= 0) return vector::Zero();
+        const vector direction = deltaT / d;
+        if (d >= deltaMax)
+        {
+            sliding = true;
+            deltaT = deltaMax * direction;
+            return -c.mu * normalForce * direction;
+        }
+        const scalar s = 1 - d / deltaMax;
+        return -c.mu * normalForce * (1 - s * std::sqrt(s)) * direction;
+    }
+
+    // Initial tangential stiffness d|Ft|/d|deltaT| at |deltaT| = 0: 3/2 mu Fn / deltaMax.
+    static scalar stiffness(const PairCoefficients& c, scalar normalForce, scalar deltaN)
+    {
+        return 1.5 * c.mu * normalForce / (c.deltaMaxFactor * deltaN);
+    }
+};
+
+// No tangential force; no history kept.
+struct NoTangential
+{
+    static constexpr const char* typeName = "none";
+    inline vector force(const PairCoefficients&, const ContactGeometry&, scalar, scalar, vector&,
+                        bool& sliding) const
+    {
+        sliding = false;
+        return vector::Zero();
+    }
+};
+
+} // namespace packFoam

@@ -1,0 +1,3 @@
+packfoam_add_unit_test(testInteractions
+  SOURCES testRestitution.C testContactModels.C
+  LIBS packFoamInteractions)
