@@ -6,10 +6,16 @@
 //   deltaN  overlap Ri + Rj - |ri - rj| (Eq 4), > 0 in contact                 [m]
 //   R       effective radius Ri Rj / (Ri + Rj); a wall is Rj -> inf: R = Ri     [m]
 //   vij     vi - vj                                                              [m/s]
-// The contact point of i lies at ri - Ri n, that of j at rj + Rj n, so the velocity of
-// i's surface relative to j's at the contact is
-//   vc = vij + n x (Ri omega_i + Rj omega_j)
-// (the paper's Eq 6 integrand; tested by the 5/7 sliding-to-rolling test, not by eye).
+// The contact point lies on the plane of the overlap circle, at distance
+//   aI = (d^2 + Ri^2 - Rj^2) / (2 d)  from i's centre and aJ = d - aI from j's
+// (d = |ri - rj|; a wall: aI = d, the centre's height, aJ = 0), so the velocity of i's
+// surface relative to j's at the contact is
+//   vc = vij + n x (aI omega_i + aJ omega_j).
+// The paper's Eq 6 writes Ri, Rj for the lever arms; they differ by O(deltaN) and would
+// make a rigidly rotating overlapping pair slip at omega deltaN (a spurious tangential
+// force, tested). packFoam uses aI, aJ for the surface velocity and for the torque of Ft,
+// and Ri for the rolling term as Eq 2 does. (Sign convention tested by the 5/7
+// sliding-to-rolling test, not by eye.)
 #pragma once
 
 #include "primitives.H"
@@ -23,6 +29,8 @@ struct ContactGeometry
     scalar deltaN = 0;
     scalar Ri = 0;
     scalar Rj = 0; // 0 for a wall (it does not spin)
+    scalar leverI = 0; // aI: centre of i to the contact plane [m]
+    scalar leverJ = 0; // aJ: centre of j to the contact plane (0 for a wall) [m]
     scalar effectiveRadius = 0;
     vector vij = vector::Zero();
     vector omegaI = vector::Zero();
@@ -35,7 +43,7 @@ struct ContactGeometry
     // Relative velocity of the surfaces at the contact point, tangential part.
     vector tangentialVelocity() const
     {
-        const vector vc = vij + n.cross(Ri * omegaI + Rj * omegaJ);
+        const vector vc = vij + n.cross(leverI * omegaI + leverJ * omegaJ);
         return vc - vc.dot(n) * n;
     }
 };

@@ -32,10 +32,10 @@ struct ContactModel
         r.forceOnI = r.normalForce * g.n;
         const vector Ft = tangential.force(c, g, r.normalForce, dt, deltaT, r.sliding);
         r.forceOnI += Ft;
-        // Torque of Ft at i's contact point (-Ri n) and of -Ft at j's (+Rj n).
+        // Torque of Ft at the contact point, -aI n from i and +aJ n from j (contact.H).
         const vector nxFt = g.n.cross(Ft);
-        r.torqueOnI = -g.Ri * nxFt;
-        r.torqueOnJ = -g.Rj * nxFt;
+        r.torqueOnI = -g.leverI * nxFt;
+        r.torqueOnJ = -g.leverJ * nxFt;
         rolling.torque(c, g, r.normalForce, dt, r);
         return r;
     }

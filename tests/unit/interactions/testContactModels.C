@@ -28,6 +28,7 @@ ContactGeometry headOn(double deltaN, double vn)
     g.n = vector(0, 0, 1);
     g.deltaN = deltaN;
     g.Ri = g.Rj = 4e-6;
+    g.leverI = g.leverJ = 4e-6 - deltaN / 2;
     g.effectiveRadius = 2e-6;
     g.vij = vector(0, 0, vn);
     g.inertiaI = g.inertiaJ = 1e-22;
@@ -108,8 +109,8 @@ TEST(ContactModels, RigidRotationHasNoSurfaceSlip)
     const vector ri(Ri, 0, 0), rj(-Rj, 0, 0);
     ContactGeometry g;
     g.n = (ri - rj).normalized();
-    g.Ri = Ri;
-    g.Rj = Rj;
+    g.Ri = g.leverI = Ri;
+    g.Rj = g.leverJ = Rj;
     g.vij = W.cross(ri) - W.cross(rj);
     g.omegaI = g.omegaJ = W;
     EXPECT_NEAR(g.tangentialVelocity().norm(), 0, 1e-18);
@@ -117,7 +118,7 @@ TEST(ContactModels, RigidRotationHasNoSurfaceSlip)
     // (meshing gears, spinning oppositely, do not slip).
     g.omegaJ = W;
     g.vij = vector::Zero();
-    g.Ri = g.Rj = 4e-6;
+    g.Ri = g.Rj = g.leverI = g.leverJ = 4e-6;
     EXPECT_NEAR(g.tangentialVelocity().norm(), 2 * 4e-6 * 3.0, 1e-15);
     g.omegaJ = -W;
     EXPECT_NEAR(g.tangentialVelocity().norm(), 0, 1e-18);
@@ -131,13 +132,14 @@ TEST(ContactModels, TorquesOfTangentialForce)
     const PairCoefficients c = coefficients();
     ContactGeometry g = headOn(1e-9, 0);
     g.Rj = 2e-6;
+    g.leverJ = 2e-6;
     g.vij = vector(0.01, 0, 0);
     vector deltaT = vector::Zero();
     const ContactResult r = model.compute(c, g, 1e-9, deltaT);
     const vector Ft = r.forceOnI - r.normalForce * g.n;
     EXPECT_GT(Ft.norm(), 0);
-    EXPECT_TRUE(r.torqueOnI.isApprox((-g.Ri * g.n).cross(Ft)));
-    EXPECT_TRUE(r.torqueOnJ.isApprox((g.Rj * g.n).cross(-Ft)));
+    EXPECT_TRUE(r.torqueOnI.isApprox((-g.leverI * g.n).cross(Ft)));
+    EXPECT_TRUE(r.torqueOnJ.isApprox((g.leverJ * g.n).cross(-Ft)));
 }
 
 TEST(ContactModels, RollingTorqueMagnitudes)

@@ -1,0 +1,95 @@
+#include "timeStepAdvisor.H"
+#include "hertzViscoelastic.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace packFoam
+{
+
+namespace
+{
+
+scalar mass(const SpeciesProperties& s) { return s.material.rho * 4.0 / 3.0 * pi * std::pow(s.radius, 3); }
+
+struct Limits
+{
+    scalar hertz, damping, rolling;
+};
+
+Limits pairLimits(const PairCoefficients& c, scalar R, scalar m, scalar v, scalar Rmin, scalar inertiaMin,
+                  const TimeStepAdvisorSettings& st)
+{
+    Limits l;
+    l.hertz = HertzViscoelastic::contactTime(c.E, R, m, v) / st.stepsPerContact;
+    const scalar deltaMax = HertzViscoelastic::peakOverlap(c.E, R, m, v);
+    const scalar k = c.E * std::sqrt(R * deltaMax);
+    const scalar omega = std::sqrt(k / m);
+    const scalar zeta = c.gammaN * omega / 2;
+    l.damping = 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta);
+    l.rolling = std::numeric_limits<scalar>::infinity();
+    if (st.viscousRolling && c.rolling > 0)
+    {
+        const scalar Fmax = 2.0 / 3.0 * k * deltaMax;
+        l.rolling = inertiaMin / (c.rolling * Rmin * Fmax);
+    }
+    return l;
+}
+
+} // namespace
+
+TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, const CoefficientTable& coeffs,
+                              bool walls, scalar impactSpeed, const TimeStepAdvisorSettings& st)
+{
+    TimeStepAdvice a;
+    const scalar inf = std::numeric_limits<scalar>::infinity();
+    a.rayleigh = a.hertz = a.damping = a.rolling = inf;
+    std::string rayleighWho, hertzWho, dampingWho, rollingWho;
+    const scalar v = std::max(impactSpeed, 1e-6);
+
+    for (std::size_t s = 0; s < species.size(); ++s)
+    {
+        const auto& sp = species[s];
+        const scalar G = sp.material.shearModulus();
+        const scalar tR = pi * sp.radius * std::sqrt(sp.material.rho / G) / (0.1631 * sp.material.xi + 0.8766);
+        if (st.cRayleigh * tR < a.rayleigh) { a.rayleigh = st.cRayleigh * tR; rayleighWho = sp.name; }
+    }
+    auto consider = [&](const PairCoefficients& c, scalar R, scalar m, scalar Rmin, scalar Imin, const std::string& who) {
+        const Limits l = pairLimits(c, R, m, v, Rmin, Imin, st);
+        if (l.hertz < a.hertz) { a.hertz = l.hertz; hertzWho = who; }
+        if (l.damping < a.damping) { a.damping = l.damping; dampingWho = who; }
+        if (l.rolling < a.rolling) { a.rolling = l.rolling; rollingWho = who; }
+    };
+    for (std::size_t i = 0; i < species.size(); ++i)
+    {
+        const scalar mi = mass(species[i]), Ri = species[i].radius;
+        for (std::size_t j = i; j < species.size(); ++j)
+        {
+            const scalar mj = mass(species[j]), Rj = species[j].radius;
+            const scalar Imin = std::min(0.4 * mi * Ri * Ri, 0.4 * mj * Rj * Rj);
+            consider(coeffs.between(int(i), int(j)), Ri * Rj / (Ri + Rj), mi * mj / (mi + mj), std::min(Ri, Rj),
+                     Imin, species[i].name + "-" + species[j].name);
+        }
+        if (walls) consider(coeffs.withWall(int(i)), Ri, mi, Ri, 0.4 * mi * Ri * Ri, species[i].name + "-wall");
+    }
+    a.dtMax = std::min({a.rayleigh, a.hertz, a.damping, a.rolling});
+    if (a.dtMax == a.rayleigh) a.limitedBy = "the Rayleigh time of " + rayleighWho;
+    else if (a.dtMax == a.hertz) a.limitedBy = "the Hertz contact time of " + hertzWho + " pairs";
+    else if (a.dtMax == a.damping) a.limitedBy = "the normal damping of " + dampingWho + " pairs";
+    else a.limitedBy = "the viscous rolling resistance of " + rollingWho + " pairs";
+    return a;
+}
+
+std::string TimeStepAdvice::report() const
+{
+    std::ostringstream os;
+    os.precision(4);
+    os << "Time-step advisor: dt <= " << dtMax << " s, set by " << limitedBy << "\n"
+       << "    Rayleigh " << rayleigh << " s, Hertz contact " << hertz << " s, damping " << damping << " s";
+    if (std::isfinite(rolling)) os << ", rolling " << rolling << " s";
+    return os.str();
+}
+
+} // namespace packFoam
