@@ -28,21 +28,22 @@ EnergyState energies(const ParticleCloud& c, const vector& g, const vector& floo
 
 namespace
 {
-[[noreturn]] void fail(const std::string& what, label particle, scalar time, scalar dt, scalar safeDt,
-                       const std::string& advice)
+[[noreturn]] void fail(const std::string& what, label particle, scalar time, scalar dt,
+                       const std::function<scalar()>& safeDt, const std::string& advice)
 {
     std::ostringstream os;
     os.precision(6);
     os << "the run went unstable at time " << time << " s: " << what;
     if (particle >= 0) os << " (particle origId " << particle << ")";
-    os << ".\n    deltaT = " << dt << " s; the time-step advisor's safe deltaT is " << safeDt << " s.\n    "
+    os << ".\n    deltaT = " << dt << " s; the time-step advisor's safe deltaT at the current speeds is " << safeDt() << " s.\n    "
        << advice << "\n    Nothing was written for this time; the last time directory is the last good state.";
     throw StabilityError(os.str());
 }
 } // namespace
 
 void checkStability(const ParticleCloud& c, const GuardSettings& s, scalar maxOverlapRatio, long maxOverlapParticle,
-                    const EnergyState& now, const EnergyState& start, scalar dt, scalar safeDt, scalar time)
+                    const EnergyState& now, const EnergyState& start, scalar dt,
+                    const std::function<scalar()>& safeDt, scalar time)
 {
     const std::size_t n = c.size();
     for (std::size_t p = 0; p < n; ++p)

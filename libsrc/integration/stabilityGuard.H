@@ -11,6 +11,7 @@
 #include "error.H"
 #include "particleCloud.H"
 
+#include <functional>
 #include <string>
 
 namespace packFoam
@@ -41,9 +42,10 @@ struct EnergyState
 // Kinetic and gravitational energy; heights measured along -g from `floorLevel`.
 EnergyState energies(const ParticleCloud& c, const vector& gravity, const vector& floorPoint);
 
-// Throws StabilityError with the diagnosis; `safeDt` and `dt` go into the message.
+// Throws StabilityError with the diagnosis; `dt` and `safeDt()` (the advisor at the
+// current speeds, evaluated only on failure) go into the message.
 void checkStability(const ParticleCloud& c, const GuardSettings& s, scalar maxOverlapRatio,
                     long maxOverlapParticle, const EnergyState& now, const EnergyState& start,
-                    scalar dt, scalar safeDt, scalar time);
+                    scalar dt, const std::function<scalar()>& safeDt, scalar time);
 
 } // namespace packFoam

@@ -20,13 +20,6 @@
 namespace packFoam
 {
 
-struct SpeciesProperties
-{
-    std::string name;
-    scalar radius = 0; // smallest radius of the species [m]
-    Material material;
-};
-
 struct TimeStepAdvice
 {
     scalar rayleigh = 0;

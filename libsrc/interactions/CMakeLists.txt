@@ -1,6 +1,6 @@
 # Contact force models (one file each) and the pair kernel that combines them.
 add_library(packFoamInteractions material.C restitution.C
-  normal/hertzViscoelastic.C tangential/mindlinDeresiewicz.C rolling/rollingModels.C wallContacts.C)
+  normal/hertzViscoelastic.C tangential/mindlinDeresiewicz.C rolling/rollingModels.C wallContacts.C interactionProperties.C)
 target_include_directories(packFoamInteractions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/normal ${CMAKE_CURRENT_SOURCE_DIR}/tangential
   ${CMAKE_CURRENT_SOURCE_DIR}/rolling)

@@ -29,6 +29,14 @@ struct Material
     scalar shearModulus() const { return Y / (2 * (1 + xi)); }
 };
 
+// A species as the time-step advisor sees it.
+struct SpeciesProperties
+{
+    std::string name;
+    scalar radius = 0; // smallest radius of the species [m]
+    Material material;
+};
+
 // E of Eq 3 for the pair (2 E*; = Y/(1 - xi^2) for like materials).
 scalar pairModulus(const Material& a, const Material& b);
 

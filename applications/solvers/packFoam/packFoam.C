@@ -1,0 +1,75 @@
+// packFoam: settles polydisperse spheres under gravity with Hertz-Mindlin contacts and
+// rolling friction (the seed paper's model; PHYSICS.md sections 1-3). Reads the case made
+// by initPack, runs velocity Verlet from the start time to endTime, writes restartable time
+// directories (lagrangian fields, forces, contact history) and VTK snapshots.
+#include "application.H"
+#include "argList.H"
+#include "box.H"
+#include "boxMesh.H"
+#include "interactionProperties.H"
+#include "messageStream.H"
+#include "solverControls.H"
+#include "stateIO.H"
+#include "Time.H"
+#include "timeStepAdvisor.H"
+
+#include "runDem.H"
+
+#include <cmath>
+#include <fstream>
+
+using namespace packFoam;
+
+int main(int argc, char* argv[])
+{
+    argList args("packFoam", "DEM settling of polydisperse spheres: Hertz-Mindlin contacts, rolling friction, walls");
+    args.addNote("Reads constant/{geometry,g,particleProperties,interactionProperties} and the start time's "
+                 "lagrangian/particles; writes time directories and VTK/particles.pvd.");
+    return runApplication(args, argc, argv, [](const argList& args) {
+        Time runTime(args, {"solver", "timeStepCheck"});
+        const auto& caseDir = args.caseDir();
+
+        // -- The case ------------------------------------------------------------------
+        const Box box = Box::read(caseDir);
+        const vector gravity = readGravity(caseDir);
+        SolverState state = readSolverState(runTime.startTimePath());
+        ParticleCloud& cloud = state.cloud;
+        if (cloud.empty()) throw FatalError("no particles in " + runTime.startTimePath().string() + "/lagrangian/particles");
+        const SpeciesRadii radii = speciesRadii(cloud);
+        const InteractionProperties interactions =
+            InteractionProperties::read(caseDir, cloud.speciesNames(), radii.mean, radii.min);
+        std::vector<scalar> rho;
+        for (const auto& m : interactions.materials()) rho.push_back(m.rho);
+        cloud.setMassFromDensity(rho);
+        cloud.check();
+        const SolverControls controls = SolverControls::read(runTime.controlDict());
+        Info() << "Case: " << cloud.size() << " particles, " << cloud.nSpecies() << " species; " << box.describe()
+               << "\n" << interactions.describe();
+
+        // -- Time step -----------------------------------------------------------------
+        const scalar impactSpeed = expectedImpactSpeed(controls, cloud, box, gravity);
+        TimeStepAdvisorSettings advisorSettings = controls.advisor;
+        advisorSettings.viscousRolling = interactions.viscousRolling();
+        const TimeStepAdvice advice =
+            adviseTimeStep(interactions.species(), interactions.coefficients(), true, impactSpeed, advisorSettings);
+        Info() << advice.report() << " (impact speed " << impactSpeed << " m/s)\n";
+        chooseDeltaT(runTime, advice, controls);
+
+        if (runTime.dryRun())
+        {
+            Info() << "\n-dry-run: case read and checked; nothing written.\nEnd\n";
+            return 0;
+        }
+        if (!std::filesystem::exists(caseDir / "constant" / "polyMesh")) writeBoxMesh(caseDir, box.min(), box.max());
+        if (!std::filesystem::exists(caseDir / "case.foam")) std::ofstream(caseDir / "case.foam");
+
+        // -- Run with the selected contact models ----------------------------------------
+        return std::visit(
+            [&](auto normal, auto tangential, auto rolling) {
+                using Model = ContactModel<decltype(normal), decltype(tangential), decltype(rolling)>;
+                Model model{normal, tangential, rolling};
+                return runDem<Model>(model, runTime, box, gravity, interactions, controls, advice, state);
+            },
+            interactions.normal(), interactions.tangential(), interactions.rolling());
+    });
+}

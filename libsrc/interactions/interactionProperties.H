@@ -1,0 +1,71 @@
+// What constant/particleProperties and constant/interactionProperties say, turned into the
+// contact models and the per-pair coefficient table.
+//
+// constant/particleProperties:
+//     species
+//     {
+//         large { rho 795.775 [kg/m^3]; Y 1e8 [Pa]; nu 0.3; }
+//         small { $large; }              // or "(large|small)" { ... } for all
+//     }
+// constant/interactionProperties:
+//     normal     { type hertzViscoelastic;
+//                  hertzViscoelasticCoeffs { gammaN 5e-9 [s]; noAttraction yes; } }
+//         gammaN (a material constant) may instead be derived on one reference pair:
+//             restitution { e 0.9; speed 0.06 [m/s]; pair (large large); }  (collision ODE,
+//             restitution.H) or restitution { beta 0.12; }  (beta = 3/2 gammaN k^(2/5));
+//         the pair defaults to the first species with itself.
+//     tangential { type mindlinDeresiewicz; mindlinDeresiewiczCoeffs { mu 0.3; } }   | none
+//     rolling    { type constantTorque; constantTorqueCoeffs { muR 0.002; } }        |
+//                { type viscous; viscousCoeffs { gammaR 2e-3 [s]; } }                | none
+//     walls      { Y 1e8 [Pa]; nu 0.3; }      // optional: default, each species' own material
+//     pairs      { small-large { mu 0.25; } large-wall { gammaN 4e-9 [s]; } }   // optional
+// Units: SI after reading.
+#pragma once
+
+#include "coefficientTable.H"
+#include "material.H"
+#include "modelRegistry.H"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace packFoam
+{
+
+class InteractionProperties
+{
+public:
+    // speciesNames and each species' representative and smallest radius (from the cloud).
+    InteractionProperties(const Dictionary& particleProperties, const Dictionary& interactionProperties,
+                          const std::vector<std::string>& speciesNames,
+                          const std::vector<scalar>& meanRadius, const std::vector<scalar>& minRadius);
+
+    static InteractionProperties read(const std::filesystem::path& caseDir,
+                                      const std::vector<std::string>& speciesNames,
+                                      const std::vector<scalar>& meanRadius,
+                                      const std::vector<scalar>& minRadius);
+
+    const NormalModel& normal() const { return normal_; }
+    const TangentialModel& tangential() const { return tangential_; }
+    const RollingModel& rolling() const { return rolling_; }
+    const CoefficientTable& coefficients() const { return table_; }
+    const std::vector<Material>& materials() const { return materials_; }
+    const std::vector<std::string>& speciesNames() const { return names_; }
+    // For the time-step advisor (smallest radius of each species).
+    std::vector<SpeciesProperties> species() const;
+    bool viscousRolling() const { return std::holds_alternative<ViscousRolling>(rolling_); }
+    std::string describe() const; // a few lines for the log
+
+private:
+    NormalModel normal_;
+    TangentialModel tangential_;
+    RollingModel rolling_;
+    CoefficientTable table_;
+    std::vector<Material> materials_;
+    std::vector<std::string> names_;
+    std::vector<scalar> minRadius_;
+    std::vector<std::string> notes_;
+};
+
+} // namespace packFoam
