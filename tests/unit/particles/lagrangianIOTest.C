@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <regex>
@@ -301,31 +300,20 @@ TEST(LagrangianIO, coordinatesOnlyCloudIsRefused)
     fs::remove_all(t.parent_path());
 }
 
-// Fact: reading 100k particles (all six fields) takes well under a second in both formats
-// (asserted at 0.5 s in optimised builds; debug/sanitizer builds only get a loose bound).
-TEST(LagrangianIO, reading100kParticlesIsFast)
+// Fact: a 100k-particle cloud written and read back is the same cloud, bit for bit.
+TEST(LagrangianIO, largeCloudRoundTripsExactly)
 {
+    // 100k particles through the direct body readers (not the dictionary tokenizer), both
+    // formats, bit-exact. Their speed is measured in tests/benchmarks/lagrangianIOBenchmark.
     const ParticleCloud cloud = test::awkwardCloud(100000);
     for (WriteFormat fmt : {WriteFormat::ascii, WriteFormat::binary})
     {
-        const fs::path t = test::freshDir(std::string("speed_") + formatWord(fmt)) / "0";
+        const fs::path t = test::freshDir(std::string("large_") + formatWord(fmt)) / "0";
         LagrangianWriteOptions o;
         o.format = fmt;
         o.precision = 17;
-        const auto t0 = std::chrono::steady_clock::now();
         writeLagrangianCloud(t, cloud, o);
-        const auto t1 = std::chrono::steady_clock::now();
         const ParticleCloud back = readLagrangianCloud(t);
-        const auto t2 = std::chrono::steady_clock::now();
-        const double w = std::chrono::duration<double>(t1 - t0).count();
-        const double r = std::chrono::duration<double>(t2 - t1).count();
-        std::cout << "[ timing ] 100k particles " << formatWord(fmt) << ": write " << w
-                  << " s, read " << r << " s\n";
-#ifdef NDEBUG
-        EXPECT_LT(r, 0.5);
-#else
-        EXPECT_LT(r, 5.0);
-#endif
         expectSameCloud(cloud, back, true);
         fs::remove_all(t.parent_path());
     }
