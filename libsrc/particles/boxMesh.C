@@ -12,11 +12,33 @@ const char* const boxPatchNames[6] = {"xMin", "xMax", "yMin", "yMax", "zMin", "z
 void writeBoxMesh(const std::filesystem::path& caseDir, const vector& lo, const vector& hi,
                   const std::string& patchType)
 {
+    writeBoxMesh(caseDir, lo, hi, {patchType, patchType, patchType, patchType, patchType, patchType});
+}
+
+void writeBoxMesh(const std::filesystem::path& caseDir, const vector& lo, const vector& hi,
+                  const std::array<std::string, 6>& patchTypes)
+{
     for (int k = 0; k < 3; ++k)
     {
         if (!(lo[k] < hi[k]))
             throw FatalError("writeBoxMesh: box lower corner must be below the upper corner in "
                              "every direction");
+    }
+    for (int p = 0; p < 6; ++p)
+    {
+        const std::string& t = patchTypes[std::size_t(p)];
+        if (t.empty() || t.find_first_of(" \t\n;{}()\"") != std::string::npos)
+            throw FatalError("writeBoxMesh: patch type '" + t + "' of " + boxPatchNames[p] + " is not a word");
+    }
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        const bool c0 = patchTypes[std::size_t(2 * axis)] == "cyclic";
+        const bool c1 = patchTypes[std::size_t(2 * axis + 1)] == "cyclic";
+        if (c0 != c1)
+            throw FatalError(std::string("writeBoxMesh: ") + boxPatchNames[2 * axis] + " is "
+                             + patchTypes[std::size_t(2 * axis)] + " but " + boxPatchNames[2 * axis + 1] + " is "
+                             + patchTypes[std::size_t(2 * axis + 1)]
+                             + ": a periodic axis needs both faces cyclic");
     }
     const std::filesystem::path dir = caseDir / "constant" / "polyMesh";
     std::error_code ec;
@@ -68,11 +90,19 @@ void writeBoxMesh(const std::filesystem::path& caseDir, const vector& lo, const 
     out += "\n6\n(\n";
     for (int p = 0; p < 6; ++p)
     {
+        const std::string& type = patchTypes[std::size_t(p)];
         out += "    " + std::string(boxPatchNames[p]) + "\n    {\n";
-        out += "        type            " + patchType + ";\n";
-        if (patchType == "wall") out += "        inGroups        1(wall);\n";
+        out += "        type            " + type + ";\n";
+        if (type == "wall" || type == "cyclic") out += "        inGroups        1(" + type + ");\n";
         out += "        nFaces          1;\n";
         out += "        startFace       " + std::to_string(p) + ";\n";
+        if (type == "cyclic")
+        {
+            // The partner: the other face of the same axis (p ^ 1). No `transform` entry:
+            // OpenFOAM finds the translation from the two (parallel, matching) faces.
+            out += "        matchTolerance  0.0001;\n";
+            out += "        neighbourPatch  " + std::string(boxPatchNames[p ^ 1]) + ";\n";
+        }
         out += "    }\n";
     }
     out += ")\n";

@@ -1,0 +1,12 @@
+# Case tests: the built initPack and packFoam run on tiny cases in temporary directories
+# (made from the binarySettling tutorial with values edited); the tests read the written
+# fields back with the lagrangian readers and check independent facts: bitwise restart,
+# refusal of the paper's literal parameters, the stability guards, a size ratio 1/4 pile,
+# bad input. The whole set runs in well under a minute on 2 cores.
+packfoam_add_unit_test(packFoamCaseTests
+  SOURCES restartTest.C literalParametersTest.C unstableRunTest.C sizeRatioPileTest.C badInputTest.C
+  LIBS packFoamParticles)
+target_compile_definitions(packFoamCaseTests PRIVATE
+  PACKFOAM_EXE="$<TARGET_FILE:packFoam>"
+  INITPACK_EXE="$<TARGET_FILE:initPack>")
+add_dependencies(packFoamCaseTests packFoam initPack)
