@@ -16,6 +16,8 @@ SolverControls SolverControls::read(const Dictionary& cd)
     c.checkInterval = s.getOrDefault<label>("checkInterval", 100);
     c.impactSpeed = s.getDimensionedOrDefault<scalar>("impactSpeed", dimVelocity, 0);
     c.nThreads = s.getOrDefault<int>("nThreads", 0);
+    c.parallelThreshold = s.getOrDefault<label>("parallelThreshold", 2048);
+    if (c.parallelThreshold < 0) s.fail("parallelThreshold", "parallelThreshold must be >= 0");
     c.advisor.cRayleigh = s.getOrDefault<scalar>("cRayleigh", 0.2);
     c.advisor.stepsPerContact = s.getOrDefault<scalar>("stepsPerContact", 50);
     if (c.skin < 0) s.fail("skin", "skin must be >= 0");

@@ -10,6 +10,7 @@
 //         cRayleigh       0.2;        // advisor safety factors
 //         stepsPerContact 50;
 //         nThreads        0;          // 0: OMP_NUM_THREADS / all cores
+//         parallelThreshold 2048;     // fewer particles: force passes run on one thread
 //         stability { maxOverlapRatio 0.05; maxSpeed 1 [m/s]; energyTolerance 0.01; }
 //     }
 #pragma once
@@ -30,6 +31,7 @@ struct SolverControls
     label checkInterval = 100;
     scalar impactSpeed = 0; // 0: from the box height
     int nThreads = 0;
+    label parallelThreshold = 2048;
     TimeStepAdvisorSettings advisor;
     GuardSettings guards;
 

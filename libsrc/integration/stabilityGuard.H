@@ -3,7 +3,7 @@
 // so the last time directory on disk stays the last good state.
 //   - a position, velocity or spin that is NaN or Inf;
 //   - an overlap above maxOverlapRatio of the smaller radius (default 0.05);
-//   - a speed above maxSpeed (default: 10 x the advisor's impact speed);
+//   - a speed above maxSpeed (default 0: not checked);
 //   - kinetic + gravitational energy above its value at the start of the run by more than
 //     energyTolerance (a dissipative system without cohesion cannot gain energy).
 #pragma once

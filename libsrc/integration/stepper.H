@@ -8,13 +8,21 @@
 //     happened to be built, which keeps restarts bitwise exact.
 // Templated on the contact model: a scene pays only for the sub-models it turns on, and
 // rotation is integrated only if a sub-model makes a torque.
+// Cohesion (optional, a CohesionSetup): its own neighbour list (rangeFactor = cutoff, its own
+// skin), rebuilt at every re-sort and whenever a particle moved more than half its skin; the
+// pass (cohesionForces.H) runs after the contact pass at steps whose index (from t = 0) is a
+// multiple of the update interval k. k = 1: F += F_LJ every step. k > 1, `impulse` (r-RESPA):
+// F += k F_LJ at the evaluation steps only, so the two half kicks around each evaluation give
+// the impulse k dt F_LJ; `held`: the last evaluated F_LJ is added every step.
 #pragma once
 
 #include "cellGrid.H"
+#include "cohesionForces.H"
 #include "contactForces.H"
 #include "velocityVerlet.H"
 
 #include <algorithm>
+#include <memory>
 
 namespace packFoam
 {
@@ -24,6 +32,14 @@ struct StepperSettings
     scalar skin = 0;          // [m]; 0: 0.1 x the smallest diameter
     label resortInterval = 1000;
     int nThreads = 1;
+    std::size_t parallelThreshold = 2048; // fewer particles: the force passes run serially
+};
+
+// The cohesion model and its per-pair strengths (InteractionProperties::cohesion...()).
+struct CohesionSetup
+{
+    LennardJonesGap model;
+    CohesionTable table;
 };
 
 template<class Model>
@@ -31,12 +47,19 @@ class Stepper
 {
 public:
     Stepper(Model model, CoefficientTable coeffs, const Box& box, const vector& gravity,
-            StepperSettings settings, const ParticleCloud& cloud)
+            StepperSettings settings, const ParticleCloud& cloud, const CohesionSetup* cohesion = nullptr)
     : model_(model), coeffs_(std::move(coeffs)), box_(box), gravity_(gravity), settings_(settings),
       list_(chooseSkin(settings, cloud), 1.0, !std::is_same<decltype(model.tangential), NoTangential>::value),
       walls_(box)
     {
         walls_.resize(cloud.size());
+        if (cohesion)
+        {
+            cohesion_ = std::make_unique<CohesionSetup>(*cohesion);
+            StepperSettings cs = settings;
+            cs.skin = cohesion->model.skin;
+            cohesionList_ = std::make_unique<NeighbourList>(chooseSkin(cs, cloud), cohesion->model.cutoff, false);
+        }
     }
 
     static constexpr bool rotation = Model::hasTorque;
@@ -48,13 +71,20 @@ public:
         stepIndex_ = stepIndex;
         if (box_.anyPeriodic()) wrap(c);
         list_.build(c, box_);
+        if (cohesion_)
+        {
+            cohesionList_->build(c, box_);
+            lastCohesion_ = computeCohesionForces(cohesion_->model, cohesion_->table, c, *cohesionList_, box_, gravity_,
+                                                  threads(c), field_);
+        }
         if (forcesKnown) return ContactStatistics();
         // Forces at t0 with v(t0): the history is not advanced by this evaluation.
         std::vector<vector> saved = list_.deltaT();
         WallContacts savedWalls = walls_;
-        last_ = computeContactForces(model_, coeffs_, c, list_, walls_, box_, gravity_, dt, settings_.nThreads, scratch_);
+        last_ = computeContactForces(model_, coeffs_, c, list_, walls_, box_, gravity_, dt, threads(c), scratch_);
         list_.deltaT() = saved;
         walls_ = savedWalls;
+        if (cohesion_) addCohesion(c, stepIndex_ % cohesion_->model.updateInterval == 0);
         return last_;
     }
 
@@ -68,12 +98,22 @@ public:
         {
             resort(c);
             list_.build(c, box_);
+            if (cohesion_) cohesionList_->build(c, box_);
         }
-        else if (list_.needsRebuild(c.position()))
+        else
         {
-            list_.build(c, box_);
+            if (list_.needsRebuild(c.position())) list_.build(c, box_);
+            if (cohesion_ && cohesionList_->needsRebuild(c.position())) cohesionList_->build(c, box_);
         }
-        last_ = computeContactForces(model_, coeffs_, c, list_, walls_, box_, gravity_, dt, settings_.nThreads, scratch_);
+        last_ = computeContactForces(model_, coeffs_, c, list_, walls_, box_, gravity_, dt, threads(c), scratch_);
+        if (cohesion_)
+        {
+            const bool evaluate = stepIndex_ % cohesion_->model.updateInterval == 0;
+            if (evaluate)
+                lastCohesion_ = computeCohesionForces(cohesion_->model, cohesion_->table, c, *cohesionList_, box_,
+                                                      gravity_, threads(c), field_);
+            addCohesion(c, evaluate);
+        }
         kick(c, 0.5 * dt, rotation);
         return last_;
     }
@@ -83,6 +123,13 @@ public:
     const ContactStatistics& lastStatistics() const { return last_; }
     label stepIndex() const { return stepIndex_; }
     const CoefficientTable& coefficients() const { return coeffs_; }
+    bool hasCohesion() const { return bool(cohesion_); }
+    // The cohesion list (nullptr without cohesion) and the last evaluated cohesion field:
+    // per-particle net F_LJ and sum of |F_pair| (current positions when k = 1).
+    const NeighbourList* cohesionList() const { return cohesionList_.get(); }
+    const CohesionField* cohesionField() const { return cohesion_ ? &field_ : nullptr; }
+    const CohesionStatistics& lastCohesionStatistics() const { return lastCohesion_; }
+    const CohesionSetup* cohesion() const { return cohesion_.get(); }
 
     ContactHistory exportHistory(const ParticleCloud& c) const
     {
@@ -98,6 +145,10 @@ public:
     }
 
 private:
+    // Threads for the force passes: one below parallelThreshold particles, where fork/join
+    // costs more than it saves. Results do not depend on the thread count (contactForces.H).
+    int threads(const ParticleCloud& c) const { return c.size() < settings_.parallelThreshold ? 1 : settings_.nThreads; }
+
     static scalar chooseSkin(const StepperSettings& s, const ParticleCloud& c)
     {
         if (s.skin > 0) return s.skin;
@@ -128,6 +179,35 @@ private:
         const std::vector<std::size_t> order = spatialOrder(c.position(), box_, 2 * rmax + list_.skin());
         c.permute(order);
         walls_.permute(order);
+        if (cohesion_ && field_.force.size() == order.size())
+        {
+            // The held field follows its particles.
+            std::vector<vector> f(order.size());
+            std::vector<scalar> m(order.size());
+            for (std::size_t k = 0; k < order.size(); ++k)
+            {
+                f[k] = field_.force[order[k]];
+                m[k] = field_.magnitude[order[k]];
+            }
+            field_.force.swap(f);
+            field_.magnitude.swap(m);
+        }
+    }
+
+    // Adds the cohesion field to the forces just computed (see the header comment).
+    void addCohesion(ParticleCloud& c, bool evaluated)
+    {
+        const int k = cohesion_->model.updateInterval;
+        auto& F = c.force();
+        if (k == 1 || cohesion_->model.updateMode == LennardJonesGap::UpdateMode::held)
+        {
+            for (std::size_t p = 0; p < F.size(); ++p) F[p] += field_.force[p];
+        }
+        else if (evaluated)
+        {
+            const scalar kk = scalar(k);
+            for (std::size_t p = 0; p < F.size(); ++p) F[p] += kk * field_.force[p];
+        }
     }
 
     Model model_;
@@ -140,6 +220,10 @@ private:
     PairResults scratch_;
     ContactStatistics last_;
     label stepIndex_ = 0;
+    std::unique_ptr<CohesionSetup> cohesion_;
+    std::unique_ptr<NeighbourList> cohesionList_;
+    CohesionField field_;
+    CohesionStatistics lastCohesion_;
 };
 
 } // namespace packFoam

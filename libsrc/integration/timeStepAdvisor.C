@@ -28,7 +28,8 @@ Limits pairLimits(const PairCoefficients& c, scalar R, scalar m, scalar v, scala
     const scalar k = c.E * std::sqrt(R * deltaMax);
     const scalar omega = std::sqrt(k / m);
     const scalar zeta = c.gammaN * omega / 2;
-    l.damping = 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta);
+    // 2/omega (sqrt(1 + zeta^2) - zeta), written so it cannot round to 0 at large zeta
+    l.damping = 2 / omega / (std::sqrt(1 + zeta * zeta) + zeta);
     l.rolling = std::numeric_limits<scalar>::infinity();
     if (st.viscousRolling && c.rolling > 0)
     {
@@ -45,8 +46,8 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
 {
     TimeStepAdvice a;
     const scalar inf = std::numeric_limits<scalar>::infinity();
-    a.rayleigh = a.hertz = a.damping = a.rolling = inf;
-    std::string rayleighWho, hertzWho, dampingWho, rollingWho;
+    a.rayleigh = a.hertz = a.damping = a.rolling = a.cohesion = inf;
+    std::string rayleighWho, hertzWho, dampingWho, rollingWho, cohesionWho;
     const scalar v = std::max(impactSpeed, 1e-6);
 
     for (std::size_t s = 0; s < species.size(); ++s)
@@ -56,8 +57,20 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
         const scalar tR = pi * sp.radius * std::sqrt(sp.material.rho / G) / (0.1631 * sp.material.xi + 0.8766);
         if (st.cRayleigh * tR < a.rayleigh) { a.rayleigh = st.cRayleigh * tR; rayleighWho = sp.name; }
     }
-    auto consider = [&](const PairCoefficients& c, scalar R, scalar m, scalar Rmin, scalar Imin, const std::string& who) {
-        const Limits l = pairLimits(c, R, m, v, Rmin, Imin, st);
+    // The attraction: the well's stiffness, and the speed gained falling into it.
+    auto cohesionSpeed = [&](const CohesionCoefficients* cc, scalar sumR, scalar mEff, scalar mMin, const std::string& who) {
+        if (!st.cohesion || !cc || !cc->active()) return v;
+        const scalar eps = LennardJonesGap::epsilonOf(*cc, sumR, mMin, st.gravity);
+        const scalar k = LennardJonesGap::contactStiffness(sumR, eps);
+        const scalar period = 2 * pi * std::sqrt(mEff / k);
+        if (period / st.stepsPerContact < a.cohesion) { a.cohesion = period / st.stepsPerContact; cohesionWho = who; }
+        const scalar gained = std::sqrt(2 * st.cohesionModel.wellDepth(sumR, eps) / mEff);
+        a.cohesionSpeed = std::max(a.cohesionSpeed, gained);
+        return std::sqrt(v * v + gained * gained);
+    };
+    auto consider = [&](const PairCoefficients& c, scalar R, scalar m, scalar Rmin, scalar Imin, const std::string& who,
+                        scalar vPair) {
+        const Limits l = pairLimits(c, R, m, vPair, Rmin, Imin, st);
         if (l.hertz < a.hertz) { a.hertz = l.hertz; hertzWho = who; }
         if (l.damping < a.damping) { a.damping = l.damping; dampingWho = who; }
         if (l.rolling < a.rolling) { a.rolling = l.rolling; rollingWho = who; }
@@ -69,16 +82,26 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
         {
             const scalar mj = mass(species[j]), Rj = species[j].radius;
             const scalar Imin = std::min(0.4 * mi * Ri * Ri, 0.4 * mj * Rj * Rj);
-            consider(coeffs.between(int(i), int(j)), Ri * Rj / (Ri + Rj), mi * mj / (mi + mj), std::min(Ri, Rj),
-                     Imin, species[i].name + "-" + species[j].name);
+            const std::string who = species[i].name + "-" + species[j].name;
+            const scalar mEff = mi * mj / (mi + mj);
+            const scalar vPair = cohesionSpeed(st.cohesion ? &st.cohesionTable.between(int(i), int(j)) : nullptr, Ri + Rj,
+                                               mEff, std::min(mi, mj), who);
+            consider(coeffs.between(int(i), int(j)), Ri * Rj / (Ri + Rj), mEff, std::min(Ri, Rj), Imin, who, vPair);
         }
-        if (walls) consider(coeffs.withWall(int(i)), Ri, mi, Ri, 0.4 * mi * Ri * Ri, species[i].name + "-wall");
+        if (walls)
+        {
+            const std::string who = species[i].name + "-wall";
+            const bool wallCohesion = st.cohesion && st.cohesionModel.walls;
+            const scalar vWall = cohesionSpeed(wallCohesion ? &st.cohesionTable.withWall(int(i)) : nullptr, 2 * Ri, mi, mi, who);
+            consider(coeffs.withWall(int(i)), Ri, mi, Ri, 0.4 * mi * Ri * Ri, who, vWall);
+        }
     }
-    a.dtMax = std::min({a.rayleigh, a.hertz, a.damping, a.rolling});
+    a.dtMax = std::min({a.rayleigh, a.hertz, a.damping, a.rolling, a.cohesion});
     if (a.dtMax == a.rayleigh) a.limitedBy = "the Rayleigh time of " + rayleighWho;
     else if (a.dtMax == a.hertz) a.limitedBy = "the Hertz contact time of " + hertzWho + " pairs";
     else if (a.dtMax == a.damping) a.limitedBy = "the normal damping of " + dampingWho + " pairs";
-    else a.limitedBy = "the viscous rolling resistance of " + rollingWho + " pairs";
+    else if (a.dtMax == a.rolling) a.limitedBy = "the viscous rolling resistance of " + rollingWho + " pairs";
+    else a.limitedBy = "the cohesion well of " + cohesionWho + " pairs";
     return a;
 }
 
@@ -89,6 +112,8 @@ std::string TimeStepAdvice::report() const
     os << "Time-step advisor: dt <= " << dtMax << " s, set by " << limitedBy << "\n"
        << "    Rayleigh " << rayleigh << " s, Hertz contact " << hertz << " s, damping " << damping << " s";
     if (std::isfinite(rolling)) os << ", rolling " << rolling << " s";
+    if (std::isfinite(cohesion))
+        os << ", cohesion well " << cohesion << " s (speed gained in the well up to " << cohesionSpeed << " m/s)";
     return os.str();
 }
 

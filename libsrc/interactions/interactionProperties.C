@@ -165,6 +165,58 @@ InteractionProperties::InteractionProperties(const Dictionary& pp, const Diction
         fill(table_.wall[std::size_t(i)], materials_[std::size_t(i)], w, pairOverride(pairs, names[std::size_t(i)], "wall"),
              meanRadius[std::size_t(i)], mass(i), names[std::size_t(i)] + "-wall");
     }
+
+    // -- Cohesion (optional) --------------------------------------------------------------
+    cohesion_ = NoCohesion();
+    if (const Dictionary* cd = ip.findDict("cohesion"))
+    {
+        cohesion_ = selectModel<CohesionModel>(*cd);
+        if (auto* lj = std::get_if<LennardJonesGap>(&cohesion_))
+        {
+            const Dictionary& cc = coeffsOf(*cd, LennardJonesGap::typeName);
+            lj->readSettings(cc);
+            const scalar scale = cc.getOrDefault<scalar>("epsilonScale", 1);
+            if (!(scale > 0)) cc.fail("epsilonScale", "epsilonScale (the calibration factor kappa) must be > 0");
+            auto strength = [&](const Dictionary& d, const CohesionCoefficients* deflt) -> CohesionCoefficients {
+                CohesionCoefficients c;
+                const bool e = d.found("epsilon"), b = d.found("bondNumber");
+                if (e && b) d.fail("bondNumber", "give the cohesion strength as epsilon or as bondNumber, not both");
+                if (!e && !b)
+                {
+                    if (deflt) return *deflt;
+                    d.fail("epsilon", "give the cohesion strength as epsilon [J] (e.g. 10 [uJ], times epsilonScale) or as "
+                                      "bondNumber (max attraction / weight of the lighter sphere)");
+                }
+                if (e)
+                {
+                    c.epsilon = scale * d.getDimensioned<scalar>("epsilon", dimEnergy);
+                    if (c.epsilon < 0) d.fail("epsilon", "epsilon must be >= 0");
+                }
+                else
+                {
+                    c.byBondNumber = true;
+                    c.bondNumber = d.get<scalar>("bondNumber");
+                    if (c.bondNumber < 0) d.fail("bondNumber", "bondNumber must be >= 0");
+                }
+                return c;
+            };
+            const CohesionCoefficients base = strength(cc, nullptr);
+            cohesionTable_.nTypes = n;
+            cohesionTable_.pair.assign(std::size_t(n * n), base);
+            cohesionTable_.wall.assign(std::size_t(n), base);
+            for (int i = 0; i < n; ++i)
+            {
+                for (int j = i; j < n; ++j)
+                {
+                    const Dictionary* over = pairOverride(pairs, names[std::size_t(i)], names[std::size_t(j)]);
+                    const CohesionCoefficients c = over ? strength(*over, &base) : base;
+                    cohesionTable_.pair[std::size_t(i * n + j)] = cohesionTable_.pair[std::size_t(j * n + i)] = c;
+                }
+                const Dictionary* over = pairOverride(pairs, names[std::size_t(i)], "wall");
+                cohesionTable_.wall[std::size_t(i)] = over ? strength(*over, &cohesionTable_.between(i, i)) : cohesionTable_.between(i, i);
+            }
+        }
+    }
 }
 
 InteractionProperties InteractionProperties::read(const std::filesystem::path& caseDir,
@@ -205,6 +257,24 @@ std::string InteractionProperties::describe() const
         const auto& w = table_.withWall(i);
         os << "    " << names_[std::size_t(i)] << "-wall: E " << w.E << " Pa, gammaN " << w.gammaN << " s, mu " << w.mu
            << ", rolling " << w.rolling << "\n";
+    }
+    if (hasCohesion())
+    {
+        os << cohesionModel().describe() << "\n";
+        auto str = [](const CohesionCoefficients& c) {
+            std::ostringstream o;
+            o.precision(5);
+            if (c.byBondNumber) o << "bondNumber " << c.bondNumber;
+            else o << "epsilon " << c.epsilon << " J";
+            return o.str();
+        };
+        for (int i = 0; i < cohesionTable_.nTypes; ++i)
+        {
+            for (int j = i; j < cohesionTable_.nTypes; ++j)
+                os << "    " << names_[std::size_t(i)] << "-" << names_[std::size_t(j)] << ": " << str(cohesionTable_.between(i, j)) << "\n";
+            if (cohesionModel().walls)
+                os << "    " << names_[std::size_t(i)] << "-wall: " << str(cohesionTable_.withWall(i)) << "\n";
+        }
     }
     for (const auto& n : notes_) os << "    " << n << "\n";
     return os.str();

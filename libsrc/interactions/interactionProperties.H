@@ -19,6 +19,9 @@
 //                { type viscous; viscousCoeffs { gammaR 2e-3 [s]; } }                | none
 //     walls      { Y 1e8 [Pa]; nu 0.3; }      // optional: default, each species' own material
 //     pairs      { small-large { mu 0.25; } large-wall { gammaN 4e-9 [s]; } }   // optional
+//     cohesion   { type lennardJonesGap; lennardJonesGapCoeffs { epsilon 10 [uJ]; cutoff 3; } } | none
+//                (optional, default none; keys in lennardJonesGap.H; pairs may set epsilon or
+//                bondNumber per species pair or species-wall)
 // Units: SI after reading.
 #pragma once
 
@@ -55,12 +58,19 @@ public:
     // For the time-step advisor (smallest radius of each species).
     std::vector<SpeciesProperties> species() const;
     bool viscousRolling() const { return std::holds_alternative<ViscousRolling>(rolling_); }
+    // Cohesion (lennardJonesGap.H): selected model, its switches and per-pair strengths.
+    const CohesionModel& cohesion() const { return cohesion_; }
+    bool hasCohesion() const { return std::holds_alternative<LennardJonesGap>(cohesion_); }
+    const LennardJonesGap& cohesionModel() const { return std::get<LennardJonesGap>(cohesion_); }
+    const CohesionTable& cohesionTable() const { return cohesionTable_; }
     std::string describe() const; // a few lines for the log
 
 private:
     NormalModel normal_;
     TangentialModel tangential_;
     RollingModel rolling_;
+    CohesionModel cohesion_;
+    CohesionTable cohesionTable_;
     CoefficientTable table_;
     std::vector<Material> materials_;
     std::vector<std::string> names_;

@@ -6,6 +6,7 @@
 
 #include "contactModel.H"
 #include "dictionary.H"
+#include "lennardJonesGap.H"
 
 #include <string>
 #include <variant>
@@ -17,6 +18,9 @@ namespace packFoam
 using NormalModel = std::variant<HertzViscoelastic>;
 using TangentialModel = std::variant<MindlinDeresiewicz, NoTangential>;
 using RollingModel = std::variant<ConstantTorqueRolling, ViscousRolling, NoRolling>;
+// Cohesion is not part of the contact-model dispatch: the stepper runs its pass when one is
+// selected (one branch per step), so it adds no instantiations.
+using CohesionModel = std::variant<NoCohesion, LennardJonesGap>;
 
 namespace detail
 {

@@ -44,7 +44,7 @@ void makeCase(const TutorialCase& c, const RestartParam& p, double endTime, doub
     c.set("system/controlDict", "writeInterval", num(t1));
     c.set("system/controlDict", "writeFormat", p.format == WriteFormat::binary ? "binary" : "ascii");
     c.set("system/controlDict", "resortInterval", "150");
-    c.set("system/controlDict", "reportInterval", "100000; nThreads " + std::to_string(p.threads));
+    c.set("system/controlDict", "reportInterval", "100000; parallelThreshold 0; nThreads " + std::to_string(p.threads));
 }
 
 std::vector<std::string> fieldFiles(const fs::path& dir)

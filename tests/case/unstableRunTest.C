@@ -79,14 +79,11 @@ TEST(UnstableRun, stopsWithDiagnosisAndKeepsOnlyGoodTimes)
     }
 }
 
-// Reproducer (disabled until fixed): after a blow-up the "safe deltaT at the current speeds"
-// is printed as 0 s. The run below (the tutorial's g, spheres at up to 0.24 m/s, ~10x the
-// free-fall speed the advisor assumes, 20 x its deltaT) turns NaN within 20 steps; at the
-// write of step 20 the guard evaluates the advisor at the largest finite |U|, which is
-// astronomically large, and the damping limit 2/omega (sqrt(1 + zeta^2) - zeta) cancels to 0
-// (libsrc/integration/timeStepAdvisor.C, pairLimits; runDem.H, safeDt). A safe deltaT must
-// be positive.
-TEST(UnstableRun, DISABLED_safeDeltaTIsPositiveAfterABlowUp)
+// After a blow-up the largest finite speed is astronomically large; the diagnosis must
+// still give a positive safe deltaT (runDem.H's safeDt falls back to the case's impact
+// speed, and the advisor's damping limit is written as 2/omega / (sqrt(1 + zeta^2) + zeta)
+// so it cannot cancel to 0).
+TEST(UnstableRun, SafeDeltaTIsPositiveAfterABlowUp)
 {
     TutorialCase c("unstableZero");
     PileSpec spec;

@@ -1,3 +1,3 @@
 add_executable(packFoam packFoam.C)
-target_link_libraries(packFoam PRIVATE packFoamIntegration packFoamCase packFoamIO packFoamGeometry)
+target_link_libraries(packFoam PRIVATE packFoamIntegration packFoamFunctionObjects packFoamCase packFoamIO packFoamGeometry)
 install(TARGETS packFoam RUNTIME DESTINATION bin)

@@ -8,6 +8,7 @@
 #include "boxMesh.H"
 #include "interactionProperties.H"
 #include "messageStream.H"
+#include "postProcessTimes.H"
 #include "solverControls.H"
 #include "stateIO.H"
 #include "Time.H"
@@ -24,7 +25,11 @@ int main(int argc, char* argv[])
 {
     argList args("packFoam", "DEM settling of polydisperse spheres: Hertz-Mindlin contacts, rolling friction, walls");
     args.addNote("Reads constant/{geometry,g,particleProperties,interactionProperties} and the start time's "
-                 "lagrangian/particles; writes time directories and VTK/particles.pvd.");
+                 "lagrangian/particles; writes time directories and VTK/particles.pvd. With -postProcess, runs the "
+                 "function objects (controlDict functions, or the one -func names) over the selected time "
+                 "directories instead (postProcessing/<name>/<firstTime>/<name>_postProcess.dat).");
+    args.addBoolOption("postProcess", "run the function objects over saved time directories, do not solve");
+    args.addOption("func", "NAME", "with -postProcess: only this controlDict functions entry (or function type)");
     return runApplication(args, argc, argv, [](const argList& args) {
         Time runTime(args, {"solver", "timeStepCheck"});
         const auto& caseDir = args.caseDir();
@@ -46,10 +51,21 @@ int main(int argc, char* argv[])
         Info() << "Case: " << cloud.size() << " particles, " << cloud.nSpecies() << " species; " << box.describe()
                << "\n" << interactions.describe();
 
+        // -- After the fact: function objects over saved times ------------------------------
+        if (args.found("postProcess"))
+        {
+            FunctionObjectList list =
+                selectFunctionObjects(runTime.controlDict().findDict("functions"), args.getOrDefault("func", ""));
+            const std::vector<TimeDir> times = selectTimes(args);
+            const int n = postProcessTimes(caseDir, times, list, box, gravity, interactions);
+            Info() << "-postProcess: " << list.size() << " function object(s) over " << n << " time(s)\n";
+            printEnd();
+            return 0;
+        }
+
         // -- Time step -----------------------------------------------------------------
         const scalar impactSpeed = expectedImpactSpeed(controls, cloud, box, gravity);
-        TimeStepAdvisorSettings advisorSettings = controls.advisor;
-        advisorSettings.viscousRolling = interactions.viscousRolling();
+        const TimeStepAdvisorSettings advisorSettings = advisorSettingsFor(controls, interactions, gravity);
         const TimeStepAdvice advice =
             adviseTimeStep(interactions.species(), interactions.coefficients(), true, impactSpeed, advisorSettings);
         Info() << advice.report() << " (impact speed " << impactSpeed << " m/s)\n";

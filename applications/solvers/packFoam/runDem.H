@@ -5,6 +5,7 @@
 
 #include "Time.H"
 #include "box.H"
+#include "functionObjects.H"
 #include "interactionProperties.H"
 #include "messageStream.H"
 #include "solverControls.H"
@@ -18,6 +19,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <sstream>
 
 #ifdef PACKFOAM_OPENMP
 #include <omp.h>
@@ -51,6 +54,22 @@ inline std::string duration(double s)
     return b;
 }
 
+// The advisor's settings for this case: the controls, viscous rolling, and cohesion.
+inline TimeStepAdvisorSettings advisorSettingsFor(const SolverControls& controls, const InteractionProperties& interactions,
+                                                  const vector& gravity)
+{
+    TimeStepAdvisorSettings s = controls.advisor;
+    s.viscousRolling = interactions.viscousRolling();
+    if (interactions.hasCohesion())
+    {
+        s.cohesion = true;
+        s.cohesionModel = interactions.cohesionModel();
+        s.cohesionTable = interactions.cohesionTable();
+        s.gravity = gravity.norm();
+    }
+    return s;
+}
+
 template<class Model>
 int runDem(const Model& model, Time& runTime, const Box& box, const vector& gravity,
            const InteractionProperties& interactions, const SolverControls& controls,
@@ -62,16 +81,27 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
     StepperSettings st;
     st.skin = controls.skin;
     st.resortInterval = controls.resortInterval;
+    st.parallelThreshold = std::size_t(controls.parallelThreshold);
 #ifdef PACKFOAM_OPENMP
     st.nThreads = controls.nThreads > 0 ? controls.nThreads : omp_get_max_threads();
 #else
     st.nThreads = 1;
 #endif
-    Stepper<Model> stepper(model, interactions.coefficients(), box, gravity, st, cloud);
+    std::unique_ptr<CohesionSetup> cohesion;
+    if (interactions.hasCohesion())
+        cohesion = std::make_unique<CohesionSetup>(CohesionSetup{interactions.cohesionModel(), interactions.cohesionTable()});
+    Stepper<Model> stepper(model, interactions.coefficients(), box, gravity, st, cloud, cohesion.get());
+    // Cohesion is a source of energy: the energy-growth guard does not apply.
+    GuardSettings guards = controls.guards;
+    if (cohesion) guards.energyCheck = false;
     if (!state.history.empty()) stepper.importHistory(state.history, cloud);
     stepper.initialise(cloud, runTime.timeIndex(), runTime.deltaT(), state.forcesKnown);
     Info() << "Neighbour list: skin " << stepper.list().skin() << " m, " << stepper.list().nPairs() << " pairs; "
            << st.nThreads << " thread(s); rotation " << (Stepper<Model>::rotation ? "on" : "off")
+           << (stepper.cohesionList() ? "; cohesion list: skin " + [&] { std::ostringstream o; o << stepper.cohesionList()->skin(); return o.str(); }()
+                                            + " m, cutoff " + [&] { std::ostringstream o; o << stepper.cohesionList()->rangeFactor(); return o.str(); }()
+                                            + " (Ri + Rj), " + std::to_string(stepper.cohesionList()->nPairs()) + " pairs"
+                                      : std::string())
            << (state.forcesKnown ? "; restart: forces and " + std::to_string(state.history.size()) + " history records read" : "")
            << "\n\n";
 
@@ -88,6 +118,25 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
     };
     if (vtk.steps().empty() || vtk.steps().back().time < runTime.value()) writeVtk();
 
+    // Function objects (controlDict `functions`; off with -noFunctionObjects).
+    FunctionObjectList functions(runTime.functionObjectsEnabled() ? runTime.controlDict().findDict("functions") : nullptr);
+    auto functionState = [&](bool withStatistics) {
+        FunctionObjectState s;
+        s.cloud = &cloud;
+        s.box = &box;
+        s.gravity = gravity;
+        s.contactList = &stepper.list();
+        s.contactStatistics = withStatistics ? &stepper.lastStatistics() : nullptr;
+        s.cohesion = stepper.cohesionField();
+        s.speciesNames = cloud.speciesNames();
+        return s;
+    };
+    if (!functions.empty())
+    {
+        functions.start(caseDir, runTime.startTimeName(), runTime.value(), functionState(!state.forcesKnown));
+        Info() << functions.size() << " function object(s) writing to postProcessing/<name>/" << runTime.startTimeName() << "\n";
+    }
+
     const vector floor = floorPoint(box, gravity);
     const EnergyState start = energies(cloud, gravity, floor);
     scalar maxOverlapSinceCheck = 0;
@@ -97,14 +146,16 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
     const double particles = double(cloud.size());
     const label startIndex = runTime.timeIndex();
 
+    // The deltaT that would be safe, for a failure's diagnosis: the advisor at the current
+    // speeds, unless the state has already blown up (speeds beyond 10 x the impact speed
+    // say nothing about the case), then at the case's impact speed.
     auto safeDt = [&] {
+        const scalar vCase = expectedImpactSpeed(controls, cloud, box, gravity);
         scalar vmax = 0;
         for (const vector& U : cloud.U()) vmax = std::isfinite(U.norm()) ? std::max(vmax, U.norm()) : vmax;
-        TimeStepAdvisorSettings s = controls.advisor;
-        s.viscousRolling = interactions.viscousRolling();
-        return adviseTimeStep(interactions.species(), interactions.coefficients(), true,
-                              std::max(vmax, expectedImpactSpeed(controls, cloud, box, gravity)), s)
-            .dtMax;
+        const scalar v = vmax > 10 * vCase ? vCase : std::max(vmax, vCase);
+        const TimeStepAdvisorSettings s = advisorSettingsFor(controls, interactions, gravity);
+        return adviseTimeStep(interactions.species(), interactions.coefficients(), true, v, s).dtMax;
     };
 
     while (runTime.loop())
@@ -112,6 +163,8 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
         const scalar dt = runTime.deltaT();
         const ContactStatistics stats = stepper.step(cloud, dt);
         ++steps;
+        if (!functions.empty() && functions.due(runTime.timeIndex(), runTime.value(), dt))
+            functions.execute(runTime.value(), functionState(true));
         if (stats.maxOverlapRatio > maxOverlapSinceCheck)
         {
             maxOverlapSinceCheck = stats.maxOverlapRatio;
@@ -123,7 +176,7 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
         if (check)
         {
             now = energies(cloud, gravity, floor);
-            checkStability(cloud, controls.guards, maxOverlapSinceCheck, maxOverlapParticle, now, start, dt,
+            checkStability(cloud, guards, maxOverlapSinceCheck, maxOverlapParticle, now, start, dt,
                            safeDt, runTime.value());
         }
         if (report)

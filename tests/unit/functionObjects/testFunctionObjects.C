@@ -1,0 +1,225 @@
+// Function objects: selected from a controlDict-style `functions` dictionary, writing
+// postProcessing/<name>/<startTime>/<name>.dat with a `#` header; runTime and timeStep
+// intervals; a restart opens a new start-time folder and leaves the old one; the values
+// from the solver's own lists and cohesion field (run time) equal those the objects compute
+// by themselves (after the fact).
+#include "functionObjects.H"
+#include "postProcessTimes.H"
+#include "stateIO.H"
+#include "dictionary.H"
+#include "scene.H"
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace packFoam;
+using namespace packFoam::test;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+std::vector<std::string> lines(const fs::path& f)
+{
+    std::ifstream is(f);
+    std::vector<std::string> out;
+    for (std::string l; std::getline(is, l);) out.push_back(l);
+    return out;
+}
+
+fs::path scratchCase(const std::string& name)
+{
+    const fs::path d = fs::temp_directory_path() / ("packFoamFO_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+using Model = ContactModel<HertzViscoelastic, MindlinDeresiewicz, NoRolling>;
+
+struct Pile
+{
+    ParticleCloud cloud;
+    Box box = test::box(40e-6, true, 60e-6);
+    vector g = vector(0, 0, -9.81);
+    CohesionSetup cohesion;
+    std::unique_ptr<Stepper<Model>> stepper;
+
+    Pile()
+    {
+        std::mt19937_64 rng(5);
+        std::uniform_real_distribution<scalar> u(0, 1);
+        while (cloud.size() < 120)
+        {
+            const scalar R = u(rng) < 0.5 ? 2e-6 : 3e-6;
+            const vector x(R + u(rng) * (40e-6 - 2 * R), R + u(rng) * (40e-6 - 2 * R), R + u(rng) * (50e-6 - 2 * R));
+            bool free = true;
+            for (std::size_t k = 0; k < cloud.size(); ++k)
+                free = free && (x - cloud.position()[k]).norm() > 1.02 * (R + cloud.radius()[k]);
+            if (free) cloud.addParticle(x, R, R < 2.5e-6 ? 1 : 0, label(cloud.size()));
+        }
+        cloud.speciesNames() = {"large", "small"};
+        cloud.setMassFromDensity({paperMaterial().rho, paperMaterial().rho});
+        CohesionCoefficients cc;
+        cc.byBondNumber = true;
+        cc.bondNumber = 0.5;
+        cohesion.table.nTypes = 2;
+        cohesion.table.pair.assign(4, cc);
+        cohesion.table.wall.assign(2, cc);
+        StepperSettings st;
+        st.skin = 0.4e-6;
+        stepper = std::make_unique<Stepper<Model>>(Model(), table(coefficients(5e-9, 0.3), 2), box, g, st, cloud, &cohesion);
+        stepper->initialise(cloud, 0, 2e-9, false);
+    }
+    FunctionObjectState runTimeState() const
+    {
+        FunctionObjectState s;
+        s.cloud = &cloud;
+        s.box = &box;
+        s.gravity = g;
+        s.contactList = &stepper->list();
+        s.contactStatistics = &stepper->lastStatistics();
+        s.cohesion = stepper->cohesionField();
+        s.speciesNames = cloud.speciesNames();
+        return s;
+    }
+    FunctionObjectState afterTheFactState() const
+    {
+        FunctionObjectState s;
+        s.cloud = &cloud;
+        s.box = &box;
+        s.gravity = g;
+        s.cohesionModel = &cohesion.model;
+        s.cohesionTable = &cohesion.table;
+        s.speciesNames = cloud.speciesNames();
+        return s;
+    }
+};
+
+const char* functionsText = R"(
+functions
+{
+    phi      { type packingDensity; writeControl runTime; writeInterval 1 [us]; wallOffset 5 [um]; }
+    z        { type coordination; writeInterval 10; }
+    energy   { type energy; writeInterval 10; }
+    zeta     { type cohesionRatio; writeInterval 10; }
+    contacts { type contactStatistics; writeInterval 10; }
+    off      { type energy; enabled no; }
+}
+)";
+
+} // namespace
+
+TEST(FunctionObjects, WriteSeriesWithHeadersAndRestartFolders)
+{
+    const fs::path caseDir = scratchCase("series");
+    const Dictionary d = Dictionary::parse(functionsText);
+    Pile pile;
+    const scalar dt = 3e-7; // phi every 1 us: at the steps nearest 1, 2, 3 us
+    {
+        FunctionObjectList f(d.findDict("functions"));
+        ASSERT_EQ(f.size(), 5u);
+        f.start(caseDir, "0", 0, pile.runTimeState());
+        scalar t = 0;
+        for (label n = 1; n <= 40; ++n)
+        {
+            pile.stepper->step(pile.cloud, dt);
+            t = n * dt;
+            if (f.due(n, t, dt)) f.execute(t, pile.runTimeState());
+        }
+    }
+    const auto phi = lines(caseDir / "postProcessing/phi/0/phi.dat");
+    ASSERT_GE(phi.size(), 4u);
+    EXPECT_EQ(phi[0].rfind("# packingDensity 'phi'", 0), 0u);
+    EXPECT_NE(phi[2].find("# Time [s]\tphi [-]\tsolidVolume [m^3]"), std::string::npos);
+    // rows at 0 and the steps nearest k us (t = 0.9, 2.1, 3.0, 3.9, ... us)
+    EXPECT_EQ(phi.size(), 3u + 1u + 12u);
+    std::istringstream row(phi[4]);
+    scalar t1 = 0;
+    row >> t1;
+    EXPECT_NEAR(t1, 9e-7, 1e-15);
+    const auto z = lines(caseDir / "postProcessing/z/0/z.dat");
+    EXPECT_EQ(z.size(), 3u + 1u + 4u);
+    EXPECT_NE(z[2].find("z_large-small [-]"), std::string::npos);
+    EXPECT_TRUE(fs::exists(caseDir / "postProcessing/zeta/0/zeta.dat"));
+    EXPECT_TRUE(fs::exists(caseDir / "postProcessing/contacts/0/contacts.dat"));
+    EXPECT_FALSE(fs::exists(caseDir / "postProcessing/off"));
+    // A restart at 1.2e-5 s: a new folder; the first run's file is untouched.
+    {
+        FunctionObjectList f(d.findDict("functions"));
+        f.start(caseDir, "1.2e-05", 1.2e-5, pile.runTimeState());
+    }
+    EXPECT_EQ(lines(caseDir / "postProcessing/phi/0/phi.dat").size(), phi.size());
+    EXPECT_EQ(lines(caseDir / "postProcessing/phi/1.2e-05/phi.dat").size(), 4u);
+    fs::remove_all(caseDir);
+}
+
+TEST(FunctionObjects, RunTimeAndAfterTheFactValuesAgree)
+{
+    const Dictionary d = Dictionary::parse(functionsText);
+    Pile pile;
+    for (int n = 0; n < 300; ++n) pile.stepper->step(pile.cloud, 2e-9);
+    for (const std::string name : {"phi", "z", "energy", "zeta", "contacts"})
+    {
+        auto a = newFunctionObject(name, d.subDict("functions").subDict(name));
+        auto b = newFunctionObject(name, d.subDict("functions").subDict(name));
+        const std::vector<scalar> rt = a->values(pile.runTimeState());
+        const std::vector<scalar> af = b->values(pile.afterTheFactState());
+        ASSERT_EQ(rt.size(), af.size()) << name;
+        for (std::size_t k = 0; k < rt.size(); ++k)
+        {
+            if (name == "contacts" && k == 2) continue; // sliding: needs the solver's history
+            EXPECT_NEAR(rt[k], af[k], 1e-12 * std::max(std::abs(rt[k]), 1e-300)) << name << " column " << k;
+        }
+    }
+    // the pile does interact: contacts and cohesion
+    auto zeta = newFunctionObject("zeta", d.subDict("functions").subDict("zeta"));
+    EXPECT_GT(zeta->values(pile.runTimeState())[0], 0);
+}
+
+TEST(FunctionObjects, UnknownTypeIsAnError)
+{
+    const Dictionary d = Dictionary::parse("functions { x { type rdf; } }");
+    EXPECT_ANY_THROW(FunctionObjectList(d.findDict("functions")));
+}
+
+TEST(FunctionObjects, PostProcessOverTimeDirectoriesMatchesRunTime)
+{
+    const fs::path caseDir = scratchCase("post");
+    const Dictionary d = Dictionary::parse(functionsText);
+    Pile pile;
+    for (int n = 0; n < 200; ++n) pile.stepper->step(pile.cloud, 2e-9);
+    writeSolverState(caseDir / "4e-07", "4e-07", pile.cloud, pile.stepper->exportHistory(pile.cloud), WriteFormat::binary);
+    const Dictionary pp = Dictionary::parse("species { large { rho 795.7747154594767 [kg/m^3]; Y 1e8 [Pa]; nu 0.3; } small { $large; } }");
+    const Dictionary ip = Dictionary::parse(
+        "normal { type hertzViscoelastic; hertzViscoelasticCoeffs { gammaN 5e-9 [s]; } }\n"
+        "tangential { type mindlinDeresiewicz; mindlinDeresiewiczCoeffs { mu 0.3; } } rolling { type none; }\n"
+        "cohesion { type lennardJonesGap; lennardJonesGapCoeffs { bondNumber 0.5; } }");
+    const InteractionProperties props(pp, ip, {"large", "small"}, {3e-6, 2e-6}, {3e-6, 2e-6});
+    FunctionObjectList all = selectFunctionObjects(d.findDict("functions"), "");
+    EXPECT_EQ(postProcessTimes(caseDir, {{"4e-07", 4e-7}}, all, pile.box, pile.g, props), 1);
+    for (const std::string name : {"phi", "z", "energy", "zeta", "contacts"})
+    {
+        const auto l = lines(caseDir / "postProcessing" / name / "4e-07" / (name + "_postProcess.dat"));
+        ASSERT_EQ(l.size(), 4u) << name;
+        std::istringstream row(l[3]);
+        scalar t;
+        row >> t;
+        EXPECT_NEAR(t, 4e-7, 1e-18);
+        auto fo = newFunctionObject(name, d.subDict("functions").subDict(name));
+        const std::vector<scalar> rt = fo->values(pile.runTimeState());
+        for (std::size_t k = 0; k < rt.size(); ++k)
+        {
+            std::string word;
+            row >> word;
+            if (name == "contacts" && k == 2) { EXPECT_EQ(word, "nan"); continue; }
+            EXPECT_NEAR(std::stod(word), rt[k], 1e-9 * std::max(std::abs(rt[k]), 1e-300)) << name << " column " << k;
+        }
+    }
+    // -func by type name, with defaults
+    FunctionObjectList one = selectFunctionObjects(d.findDict("functions"), "energy");
+    EXPECT_EQ(one.size(), 1u);
+    EXPECT_ANY_THROW(selectFunctionObjects(d.findDict("functions"), "nonsense"));
+    fs::remove_all(caseDir);
+}
