@@ -1,0 +1,442 @@
+// packFoam's time step on the 5000-sphere scene of tutorials/packFoam/binarySettling
+// (p = 0.5, a = 4 um, b = 2 um, soft Y = 1e6 Pa, beta 0.12, mu 0.3, muR 0.002, walled
+// 160 x 160 x 200 um box), in two states:
+//   dilute  just inserted (time 0: at rest, ~0.14 listed pairs and no contacts per particle)
+//   dense   settled (a late time directory of the tutorial: ~4 contacts per particle)
+// with 1 and 2 threads. Reported per particle-step (us), split into
+//   neighbour    the rebuild test (needsRebuild), list rebuilds and the periodic re-sort
+//   force        computeContactForces: gravity, pairs, walls (the contact pass)
+//   integration  the two half kicks and the drift of velocity Verlet
+// and memory per particle (bytes): cloud arrays, neighbour list (with its pair history and
+// build bookkeeping), wall history, threaded-path scratch.
+//
+// Benchmarks (all built from the library: Stepper, NeighbourList, computeContactForces,
+// kick/drift; the model combination is the one the case selects, as packFoam dispatches):
+//   step/<scene>/threads:<t>   Stepper<Model>::step, as packFoam runs it: one iteration is
+//                              one step; each repetition restarts from the stored state and
+//                              runs PACKFOAM_BENCH_STEPS steps (default 2000).
+//   split/<scene>/threads:<t>  the same step written out phase by phase with a clock around
+//                              each phase (counters neighbour_us, force_us, integration_us,
+//                              total_us per particle-step; builds; contacts and pairs per particle;
+//                              memory counters bytes_*).
+//   build/<scene>/threads:<t>  one NeighbourList::build (us per particle per build).
+//   force/<scene>/threads:<t>  one contact pass on the frozen state (us per particle).
+//
+// Inputs (environment variables, or the same names as --case= --dilute= --dense= arguments):
+//   PACKFOAM_BENCH_CASE    case directory for constant/ and system/controlDict
+//                          (default: the tutorial in the source tree)
+//   PACKFOAM_BENCH_DILUTE  time directory of the dilute state (default <case>/0 if present,
+//                          else the tutorial's insertion done here: 2500 + 2500 spheres,
+//                          seed 2026, largest first, as initPack does)
+//   PACKFOAM_BENCH_DENSE   time directory of the settled state; dense benchmarks are
+//                          skipped (a line says so) when absent
+//   PACKFOAM_BENCH_STEPS   steps per repetition of step/ and split/ (default 2000)
+// dt is the advisor's (deltaT auto, as in the tutorial's log); skin and resortInterval are
+// the case's (system/controlDict solver{}).
+//
+// Run (quote medians; note the load):
+//   PACKFOAM_BENCH_DENSE=/tmp/full/0.015 build-bench/tests/benchmarks/solverBenchmark
+//       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include "box.H"
+#include "contactForces.H"
+#include "dictionary.H"
+#include "interactionProperties.H"
+#include "neighbourList.H"
+#include "random.H"
+#include "randomSequentialAddition.H"
+#include "solverControls.H"
+#include "solverSetup.H"
+#include "stateIO.H"
+#include "stepper.H"
+#include "timeStepAdvisor.H"
+#include "velocityVerlet.H"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#ifdef PACKFOAM_OPENMP
+#include <omp.h>
+#endif
+
+using namespace packFoam;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+struct Setup
+{
+    fs::path caseDir;
+    std::optional<Box> box;
+    vector gravity = vector::Zero();
+    std::optional<InteractionProperties> interactions;
+    SolverControls controls;
+    scalar dt = 0;
+    long steps = 2000;
+};
+
+struct Scene
+{
+    std::string name;
+    std::string source;
+    SolverState state; // mass and inertia set
+};
+
+Setup setup;
+std::vector<std::unique_ptr<Scene>> scenes;
+
+void setThreads(int n)
+{
+#ifdef PACKFOAM_OPENMP
+    omp_set_num_threads(n);
+#else
+    (void)n;
+#endif
+}
+
+// The tutorial's insertion, in process (used when no dilute time directory is given).
+SolverState insertTutorialScene(const Box& box)
+{
+    const std::size_t N = 5000;
+    std::vector<scalar> r(N, 4e-6);
+    std::vector<std::int32_t> type(N, 0);
+    for (std::size_t i = 0; i < N / 2; ++i) { r[i] = 2e-6; type[i] = 1; }
+    const RandomSequentialAddition rsa(box, box.bounds(), InsertionSettings{});
+    Random rng(2026, Random::positions);
+    const InsertionResult res = rsa.insert(r, rng);
+    SolverState s;
+    s.cloud.speciesNames() = {"large", "small"};
+    for (std::size_t i = 0; i < N; ++i) s.cloud.addParticle(res.position[i], r[i], type[i], label(i));
+    return s;
+}
+
+void prepare(SolverState& s)
+{
+    std::vector<scalar> rho;
+    for (const auto& m : setup.interactions->materials()) rho.push_back(m.rho);
+    s.cloud.setMassFromDensity(rho);
+    s.cloud.check();
+}
+
+template<class F>
+auto withModel(F&& f)
+{
+    const InteractionProperties& ip = *setup.interactions;
+    return std::visit(
+        [&](auto normal, auto tangential, auto rolling) {
+            using Model = ContactModel<decltype(normal), decltype(tangential), decltype(rolling)>;
+            return f(Model{normal, tangential, rolling});
+        },
+        ip.normal(), ip.tangential(), ip.rolling());
+}
+
+StepperSettings stepperSettings(int threads)
+{
+    StepperSettings st;
+    st.skin = setup.controls.skin;
+    st.resortInterval = setup.controls.resortInterval;
+    st.nThreads = threads;
+    return st;
+}
+
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
+{
+    return std::chrono::duration<double>(b - a).count();
+}
+
+template<class T>
+double bytes(const std::vector<T>& v)
+{
+    return double(v.capacity() * sizeof(T));
+}
+
+// step/: Stepper<Model>::step as packFoam runs it.
+void stepBenchmark(benchmark::State& bs, const Scene* scene, int threads)
+{
+    setThreads(threads);
+    withModel([&](auto model) {
+        using Model = decltype(model);
+        ParticleCloud c = scene->state.cloud;
+        Stepper<Model> stepper(model, setup.interactions->coefficients(), *setup.box, setup.gravity,
+                               stepperSettings(threads), c);
+        if (!scene->state.history.empty()) stepper.importHistory(scene->state.history, c);
+        stepper.initialise(c, 0, setup.dt, scene->state.forcesKnown);
+        const long builds0 = stepper.list().nBuilds();
+        long contacts = 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        for (auto _ : bs) contacts += stepper.step(c, setup.dt).contacts;
+        const double wall = seconds(t0, std::chrono::steady_clock::now());
+        const double n = double(c.size());
+        bs.counters["us_per_pstep"] = wall / (double(bs.iterations()) * n) * 1e6;
+        bs.counters["builds"] = double(stepper.list().nBuilds() - builds0);
+        bs.counters["contacts_pp"] = double(contacts) / double(bs.iterations()) / n;
+        return 0;
+    });
+}
+
+// split/: the step of stepper.H written out, with a clock around each phase.
+void splitBenchmark(benchmark::State& bs, const Scene* scene, int threads)
+{
+    setThreads(threads);
+    withModel([&](auto model) {
+        using Model = decltype(model);
+        constexpr bool rotation = Model::hasTorque;
+        ParticleCloud c = scene->state.cloud;
+        const Box& box = *setup.box;
+        const CoefficientTable& coeffs = setup.interactions->coefficients();
+        const StepperSettings st = stepperSettings(threads);
+        // The Stepper's skin rule (0: 0.1 x the smallest diameter).
+        scalar rmin = 0;
+        for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+        const scalar skin = st.skin > 0 ? st.skin : 0.2 * rmin;
+        NeighbourList list(skin, 1.0, !std::is_same<decltype(model.tangential), NoTangential>::value);
+        WallContacts walls(box);
+        walls.resize(c.size());
+        PairResults scratch;
+        if (!scene->state.history.empty())
+        {
+            list.importHistory(scene->state.history);
+            walls.importHistory(scene->state.history, c);
+        }
+        list.build(c, box);
+        if (!scene->state.forcesKnown)
+        {
+            const std::vector<vector> saved = list.deltaT();
+            const WallContacts savedWalls = walls;
+            computeContactForces(model, coeffs, c, list, walls, box, setup.gravity, setup.dt, threads, scratch);
+            list.deltaT() = saved;
+            walls = savedWalls;
+        }
+        const long builds0 = list.nBuilds();
+        const scalar dt = setup.dt;
+        double tNeighbour = 0, tForce = 0, tIntegration = 0;
+        long contacts = 0, stepIndex = 0;
+        using clock = std::chrono::steady_clock;
+        for (auto _ : bs)
+        {
+            const auto t0 = clock::now();
+            kick(c, 0.5 * dt, rotation);
+            drift(c, dt);
+            const auto t1 = clock::now();
+            ++stepIndex;
+            if (st.resortInterval > 0 && stepIndex % st.resortInterval == 0)
+            {
+                scalar rmax = 0;
+                for (scalar r : c.radius()) rmax = std::max(rmax, r);
+                const std::vector<std::size_t> order = spatialOrder(c.position(), box, 2 * rmax + list.skin());
+                c.permute(order);
+                walls.permute(order);
+                list.build(c, box);
+            }
+            else if (list.needsRebuild(c.position()))
+            {
+                list.build(c, box);
+            }
+            const auto t2 = clock::now();
+            contacts += computeContactForces(model, coeffs, c, list, walls, box, setup.gravity, dt, threads, scratch)
+                            .contacts;
+            const auto t3 = clock::now();
+            kick(c, 0.5 * dt, rotation);
+            const auto t4 = clock::now();
+            tIntegration += seconds(t0, t1) + seconds(t3, t4);
+            tNeighbour += seconds(t1, t2);
+            tForce += seconds(t2, t3);
+        }
+        const double n = double(c.size());
+        const double ps = double(bs.iterations()) * n;
+        bs.counters["neighbour_us"] = tNeighbour / ps * 1e6;
+        bs.counters["force_us"] = tForce / ps * 1e6;
+        bs.counters["integration_us"] = tIntegration / ps * 1e6;
+        bs.counters["total_us"] = (tNeighbour + tForce + tIntegration) / ps * 1e6;
+        bs.counters["builds"] = double(list.nBuilds() - builds0);
+        bs.counters["contacts_pp"] = double(contacts) / double(bs.iterations()) / n;
+        bs.counters["pairs_pp"] = double(list.nPairs()) / n;
+
+        // Memory per particle. The list's private build bookkeeping (positionAtBuild: one
+        // vector per particle; origIdAtBuild: two int64 per pair) and the wall history (six
+        // vectors per particle, WallContacts) are counted from their sizes.
+        const double cloudB = bytes(c.position()) + bytes(c.U()) + bytes(c.omega()) + bytes(c.force()) +
+                              bytes(c.torque()) + bytes(c.radius()) + bytes(c.mass()) + bytes(c.inertia()) +
+                              bytes(c.typeId()) + bytes(c.origId());
+        const double m = double(list.nPairs());
+        const double listB = bytes(list.offset()) + bytes(list.partner()) + bytes(list.shift()) +
+                             bytes(list.reverseOffset()) + bytes(list.reversePair()) + n * sizeof(vector) +
+                             2 * m * sizeof(label);
+        const double historyB = bytes(list.deltaT()) + 6 * n * sizeof(vector);
+        const double scratchB = bytes(scratch.force) + bytes(scratch.torqueI) + bytes(scratch.torqueJ);
+        bs.counters["bytes_cloud"] = cloudB / n;
+        bs.counters["bytes_list"] = listB / n;
+        bs.counters["bytes_history"] = historyB / n;
+        bs.counters["bytes_scratch"] = scratchB / n;
+        bs.counters["bytes_total"] = (cloudB + listB + historyB + scratchB) / n;
+        return 0;
+    });
+}
+
+// build/: one neighbour-list build on the stored state (history carried as in a rebuild).
+void buildBenchmark(benchmark::State& bs, const Scene* scene, int threads)
+{
+    setThreads(threads);
+    const ParticleCloud& c = scene->state.cloud;
+    scalar rmin = 0;
+    for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+    const scalar skin = setup.controls.skin > 0 ? setup.controls.skin : 0.2 * rmin;
+    NeighbourList list(skin, 1.0, true);
+    if (!scene->state.history.empty()) list.importHistory(scene->state.history);
+    list.build(c, *setup.box);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (auto _ : bs) list.build(c, *setup.box);
+    const double wall = seconds(t0, std::chrono::steady_clock::now());
+    bs.counters["us_per_particle"] = wall / (double(bs.iterations()) * double(c.size())) * 1e6;
+    bs.counters["pairs_pp"] = double(list.nPairs()) / double(c.size());
+}
+
+// force/: one contact pass on the frozen state (the history evolves as if the state were held).
+void forceBenchmark(benchmark::State& bs, const Scene* scene, int threads)
+{
+    setThreads(threads);
+    withModel([&](auto model) {
+        ParticleCloud c = scene->state.cloud;
+        const Box& box = *setup.box;
+        scalar rmin = 0;
+        for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+        NeighbourList list(setup.controls.skin > 0 ? setup.controls.skin : 0.2 * rmin, 1.0,
+                           !std::is_same<decltype(model.tangential), NoTangential>::value);
+        WallContacts walls(box);
+        walls.resize(c.size());
+        if (!scene->state.history.empty())
+        {
+            list.importHistory(scene->state.history);
+            walls.importHistory(scene->state.history, c);
+        }
+        list.build(c, box);
+        PairResults scratch;
+        const auto t0 = std::chrono::steady_clock::now();
+        for (auto _ : bs)
+        {
+            const ContactStatistics s = computeContactForces(model, setup.interactions->coefficients(), c, list, walls,
+                                                             box, setup.gravity, setup.dt, threads, scratch);
+            benchmark::DoNotOptimize(s.contacts);
+        }
+        const double wall = seconds(t0, std::chrono::steady_clock::now());
+        bs.counters["us_per_particle"] = wall / (double(bs.iterations()) * double(c.size())) * 1e6;
+        return 0;
+    });
+}
+
+std::string option(int& argc, char** argv, const std::string& flag, const char* env)
+{
+    std::string value;
+    if (const char* e = std::getenv(env)) value = e;
+    const std::string prefix = "--" + flag + "=";
+    int out = 1;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        if (a.rfind(prefix, 0) == 0) value = a.substr(prefix.size());
+        else argv[out++] = argv[i];
+    }
+    argc = out;
+    return value;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::string caseDir = option(argc, argv, "case", "PACKFOAM_BENCH_CASE");
+    std::string dilute = option(argc, argv, "dilute", "PACKFOAM_BENCH_DILUTE");
+    std::string dense = option(argc, argv, "dense", "PACKFOAM_BENCH_DENSE");
+    const std::string steps = option(argc, argv, "steps", "PACKFOAM_BENCH_STEPS");
+    if (caseDir.empty()) caseDir = std::string(PACKFOAM_SOURCE_DIR) + "/tutorials/packFoam/binarySettling";
+    if (!steps.empty()) setup.steps = std::stol(steps);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+
+    try
+    {
+        setup.caseDir = caseDir;
+        setup.box = Box::read(setup.caseDir);
+        setup.gravity = readGravity(setup.caseDir);
+        setup.controls = SolverControls::read(Dictionary::readFile(setup.caseDir / "system" / "controlDict"));
+
+        // Dilute: a time directory, the case's 0, or the tutorial's insertion done here.
+        auto diluteScene = std::make_unique<Scene>();
+        diluteScene->name = "dilute";
+        if (dilute.empty() && fs::exists(setup.caseDir / "0" / "lagrangian")) dilute = (setup.caseDir / "0").string();
+        if (!dilute.empty())
+        {
+            diluteScene->state = readSolverState(dilute);
+            diluteScene->source = dilute;
+        }
+        else
+        {
+            diluteScene->state = insertTutorialScene(*setup.box);
+            diluteScene->source = "in-process insertion (seed 2026, largest first)";
+        }
+        const SpeciesRadii radii = speciesRadii(diluteScene->state.cloud);
+        setup.interactions.emplace(InteractionProperties::read(setup.caseDir, diluteScene->state.cloud.speciesNames(),
+                                                               radii.mean, radii.min));
+        prepare(diluteScene->state);
+        const scalar impact = expectedImpactSpeed(setup.controls, diluteScene->state.cloud, *setup.box, setup.gravity);
+        TimeStepAdvisorSettings as = setup.controls.advisor;
+        as.viscousRolling = setup.interactions->viscousRolling();
+        setup.dt = adviseTimeStep(setup.interactions->species(), setup.interactions->coefficients(), true, impact, as)
+                       .dtMax;
+        scenes.push_back(std::move(diluteScene));
+
+        if (!dense.empty() && fs::exists(fs::path(dense) / "lagrangian"))
+        {
+            auto d = std::make_unique<Scene>();
+            d->name = "dense";
+            d->source = dense;
+            d->state = readSolverState(dense);
+            prepare(d->state);
+            scenes.push_back(std::move(d));
+        }
+        else
+        {
+            std::printf("solverBenchmark: no dense state (set PACKFOAM_BENCH_DENSE or --dense= to a settled time "
+                        "directory): dense benchmarks skipped\n");
+        }
+    }
+    catch (const std::exception& e)
+    {
+        std::fprintf(stderr, "solverBenchmark: %s\n", e.what());
+        return 1;
+    }
+
+    std::printf("solverBenchmark: case %s, dt %.6g s (advisor), skin %s, resortInterval %ld, %ld steps per repetition\n",
+                setup.caseDir.c_str(), setup.dt,
+                setup.controls.skin > 0 ? std::to_string(setup.controls.skin).c_str() : "0.1 x dmin",
+                long(setup.controls.resortInterval), setup.steps);
+    for (const auto& s : scenes)
+        std::printf("  scene %s: %zu particles from %s%s\n", s->name.c_str(), s->state.cloud.size(), s->source.c_str(),
+                    s->state.forcesKnown ? " (forces and history read)" : "");
+
+    for (const auto& s : scenes)
+        for (int threads : {1, 2})
+        {
+            const std::string tag = s->name + "/threads:" + std::to_string(threads);
+            const Scene* sp = s.get();
+            benchmark::RegisterBenchmark(("step/" + tag).c_str(), stepBenchmark, sp, threads)
+                ->Iterations(setup.steps)->Unit(benchmark::kMicrosecond)->UseRealTime();
+            benchmark::RegisterBenchmark(("split/" + tag).c_str(), splitBenchmark, sp, threads)
+                ->Iterations(setup.steps)->Unit(benchmark::kMicrosecond)->UseRealTime();
+            benchmark::RegisterBenchmark(("build/" + tag).c_str(), buildBenchmark, sp, threads)
+                ->Unit(benchmark::kMicrosecond)->UseRealTime();
+            benchmark::RegisterBenchmark(("force/" + tag).c_str(), forceBenchmark, sp, threads)
+                ->Unit(benchmark::kMicrosecond)->UseRealTime();
+        }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
