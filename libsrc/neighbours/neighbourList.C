@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <set>
 #include <unordered_map>
 
 #ifdef PACKFOAM_OPENMP
@@ -102,7 +101,8 @@ void NeighbourList::build(const ParticleCloud& cloud, const Box& box)
     for (std::size_t i = 0; i < n; ++i)
     {
         const auto c = grid.cellOf(x[i]);
-        std::set<int> visited;
+        int visited[27];
+        int nVisited = 0;
         std::vector<Candidate>& list = perParticle[i];
         for (const auto& o : offsets)
         {
@@ -118,7 +118,9 @@ void NeighbourList::build(const ParticleCloud& cloud, const Box& box)
             }
             if (skip) continue;
             const int cell = grid.cellIndex(cc[0], cc[1], cc[2]);
-            if (!visited.insert(cell).second) continue;
+            // A periodic axis with fewer than 3 cells wraps onto the same cell twice.
+            if (std::find(visited, visited + nVisited, cell) != visited + nVisited) continue;
+            visited[nVisited++] = cell;
             for (int s = cellStart[std::size_t(cell)]; s < cellStart[std::size_t(cell) + 1]; ++s)
             {
                 const int j = cellParticles[std::size_t(s)];

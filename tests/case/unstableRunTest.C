@@ -2,6 +2,7 @@
 // let through by `timeStepCheck warn;`, must stop with a diagnosis (the particle, the
 // quantity, a safe deltaT) and leave on disk only good time directories, the last good one
 // kept.
+#include <fstream>
 #include "caseTestHelpers.H"
 
 #include <gtest/gtest.h>
@@ -73,10 +74,24 @@ TEST(UnstableRun, stopsWithDiagnosisAndKeepsOnlyGoodTimes)
     for (const auto& e : fs::directory_iterator(c.dir()))
     {
         const std::string n = e.path().filename().string();
-        EXPECT_TRUE(n == "constant" || n == "system" || n == "VTK" || n == "case.foam"
+        EXPECT_TRUE(n == "constant" || n == "system" || n == "VTK" || n == "case.foam" || n == "postProcessing"
                     || std::any_of(times.begin(), times.end(), [&](const auto& t) { return t.second == n; }))
             << "unexpected entry " << n;
     }
+    // The function objects sampled only states that passed the stability check.
+    if (fs::exists(c.dir() / "postProcessing"))
+        for (const auto& f : fs::recursive_directory_iterator(c.dir() / "postProcessing"))
+        {
+            if (!f.is_regular_file()) continue;
+            std::ifstream is(f.path());
+            std::string line;
+            while (std::getline(is, line))
+                if (line.empty() || line[0] != '#')
+                {
+                    EXPECT_EQ(line.find("nan"), std::string::npos) << f.path() << ": " << line;
+                    EXPECT_EQ(line.find("inf"), std::string::npos) << f.path() << ": " << line;
+                }
+        }
 }
 
 // After a blow-up the largest finite speed is astronomically large; the diagnosis must

@@ -163,15 +163,15 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
         const scalar dt = runTime.deltaT();
         const ContactStatistics stats = stepper.step(cloud, dt);
         ++steps;
-        if (!functions.empty() && functions.due(runTime.timeIndex(), runTime.value(), dt))
-            functions.execute(runTime.value(), functionState(true));
+        // Function objects sample only a state that passed the stability check.
+        const bool functionsDue = !functions.empty() && functions.due(runTime.timeIndex(), runTime.value(), dt);
         if (stats.maxOverlapRatio > maxOverlapSinceCheck)
         {
             maxOverlapSinceCheck = stats.maxOverlapRatio;
             maxOverlapParticle = stats.maxOverlapParticle;
         }
         const bool report = (runTime.timeIndex() - startIndex) % controls.reportInterval == 0 || runTime.writeTime();
-        const bool check = report || runTime.writeTime() || steps % controls.checkInterval == 0;
+        const bool check = report || runTime.writeTime() || functionsDue || steps % controls.checkInterval == 0;
         EnergyState now;
         if (check)
         {
@@ -179,6 +179,7 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
             checkStability(cloud, guards, maxOverlapSinceCheck, maxOverlapParticle, now, start, dt,
                            safeDt, runTime.value());
         }
+        if (functionsDue) functions.execute(runTime.value(), functionState(true));
         if (report)
         {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
