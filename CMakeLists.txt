@@ -41,13 +41,6 @@ if(PACKFOAM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Git hash for provenance in banners and written files.
-execute_process(COMMAND git rev-parse --short HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE PACKFOAM_GIT_HASH
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PACKFOAM_GIT_HASH)
-  set(PACKFOAM_GIT_HASH "unknown")
-endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)

@@ -1,4 +1,5 @@
 #include "version.H"
+#include "gitHash.H" // generated at build time: cmake/gitHash.cmake
 
 namespace packFoam
 {

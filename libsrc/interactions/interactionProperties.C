@@ -215,6 +215,18 @@ InteractionProperties::InteractionProperties(const Dictionary& pp, const Diction
                 const Dictionary* over = pairOverride(pairs, names[std::size_t(i)], "wall");
                 cohesionTable_.wall[std::size_t(i)] = over ? strength(*over, &cohesionTable_.between(i, i)) : cohesionTable_.between(i, i);
             }
+            // A scene pays only for what it turns on: zero strength on every pair (and on the
+            // walls, where they attract) is no cohesion, with no second list and no pass. This
+            // is how a sweep's eps = 0 case costs what a contact-only run costs.
+            bool any = false;
+            for (const auto& c : cohesionTable_.pair) any = any || c.active();
+            if (lj->walls) for (const auto& c : cohesionTable_.wall) any = any || c.active();
+            if (!any)
+            {
+                cohesion_ = NoCohesion();
+                cohesionTable_ = CohesionTable();
+                cohesionNote_ = "Cohesion: lennardJonesGap with zero strength on every pair: off (no cohesion list, no pass)\n";
+            }
         }
     }
 }
@@ -258,6 +270,7 @@ std::string InteractionProperties::describe() const
         os << "    " << names_[std::size_t(i)] << "-wall: E " << w.E << " Pa, gammaN " << w.gammaN << " s, mu " << w.mu
            << ", rolling " << w.rolling << "\n";
     }
+    os << cohesionNote_;
     if (hasCohesion())
     {
         os << cohesionModel().describe() << "\n";

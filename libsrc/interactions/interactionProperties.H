@@ -64,6 +64,8 @@ public:
     const LennardJonesGap& cohesionModel() const { return std::get<LennardJonesGap>(cohesion_); }
     const CohesionTable& cohesionTable() const { return cohesionTable_; }
     std::string describe() const; // a few lines for the log
+    // Why a selected cohesion model is off (zero strength everywhere); empty otherwise.
+    const std::string& cohesionNote() const { return cohesionNote_; }
 
 private:
     NormalModel normal_;
@@ -71,6 +73,7 @@ private:
     RollingModel rolling_;
     CohesionModel cohesion_;
     CohesionTable cohesionTable_;
+    std::string cohesionNote_;
     CoefficientTable table_;
     std::vector<Material> materials_;
     std::vector<std::string> names_;

@@ -36,6 +36,15 @@ DICT
 out=$(packSweep -case "$t" -dry-run) || fail "dry run: $out"
 [ "$(echo "$out" | grep -c '^  \[')" = 4 ] || fail "dry run lists $(echo "$out" | grep -c '^  \[') cases, not 4: $out"
 [ ! -d "$work/sweep" ] || fail "dry run wrote $work/sweep"
+# -values replaces an axis's values; -dict reads another sweep dictionary; a wrong axis is refused
+out=$(packSweep -case "$t" -values seed "7" -dry-run) || fail "-values: $out"
+[ "$(echo "$out" | grep -c '^  \[')" = 2 ] && echo "$out" | grep -q 'p_0.75_seed_7' || fail "-values seed 7: $out"
+cp "$t/system/sweepDict" "$work/otherSweepDict"
+sed -i 's#values (0.25 0.75);#values (0.5);#' "$work/otherSweepDict"
+out=$(packSweep -case "$t" -dict "$work/otherSweepDict" -dry-run) || fail "-dict: $out"
+[ "$(echo "$out" | grep -c '^  \[')" = 2 ] && echo "$out" | grep -q 'p_0.5_seed_2' || fail "-dict: $out"
+err=$(packSweep -case "$t" -values sed "1" -dry-run 2>&1) && fail "-values with a wrong axis accepted"
+echo "$err" | grep -q "no axis 'sed'.*(axes: p seed)" || fail "-values error message: $err"
 
 # the sweep
 packSweep -case "$t" > "$work/run1.log" 2>&1 || { cat "$work/run1.log"; fail "sweep failed"; }

@@ -159,6 +159,21 @@ TEST(LennardJonesGap, ReadFromInteractionProperties)
         EXPECT_FALSE(p.hasCohesion());
     }
     {
+        // Zero strength everywhere (a sweep's eps = 0): no cohesion at all, and the log says so.
+        const Dictionary ip = Dictionary::parse(base + "cohesion { type lennardJonesGap; lennardJonesGapCoeffs { epsilon 0 [uJ]; epsilonScale 1e-10; } }");
+        InteractionProperties p(pp, ip, {"large", "small"}, {4e-6, 2e-6}, {4e-6, 2e-6});
+        EXPECT_FALSE(p.hasCohesion());
+        EXPECT_NE(p.describe().find("zero strength on every pair: off"), std::string::npos);
+    }
+    {
+        // One active pair keeps it on.
+        const Dictionary ip = Dictionary::parse(base + "cohesion { type lennardJonesGap; lennardJonesGapCoeffs { bondNumber 0; } }\n"
+                                                       "pairs { small-small { bondNumber 0.5; } }");
+        InteractionProperties p(pp, ip, {"large", "small"}, {4e-6, 2e-6}, {4e-6, 2e-6});
+        EXPECT_TRUE(p.hasCohesion());
+        EXPECT_TRUE(p.describe().find("zero strength") == std::string::npos);
+    }
+    {
         const Dictionary ip = Dictionary::parse(base + "cohesion { type lennardJonesGap; lennardJonesGapCoeffs { epsilon 1e-15; bondNumber 1; } }");
         EXPECT_ANY_THROW(InteractionProperties(pp, ip, {"large", "small"}, {4e-6, 2e-6}, {4e-6, 2e-6}));
     }
