@@ -16,3 +16,8 @@ add_test(NAME packSweep.tinySweep
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packSweepTest.sh ${PROJECT_SOURCE_DIR}
           $<TARGET_FILE_DIR:packFoam> $<TARGET_FILE_DIR:initPack> $<TARGET_FILE_DIR:packDict>)
 set_tests_properties(packSweep.tinySweep PROPERTIES TIMEOUT 300)
+# tutorials/paper: its sweep dictionaries expand, its template runs (tiny) with and without cohesion.
+add_test(NAME paperTutorials.binaryPack
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paperTutorialsTest.sh ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE_DIR:packFoam> $<TARGET_FILE_DIR:initPack> $<TARGET_FILE_DIR:packDict>)
+set_tests_properties(paperTutorials.binaryPack PROPERTIES TIMEOUT 300)
