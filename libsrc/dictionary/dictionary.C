@@ -27,6 +27,7 @@ static std::unique_ptr<Entry> copyEntry(const Entry& e)
     c->isPattern = e.isPattern;
     c->tokens = e.tokens;
     c->read = e.read;
+    c->copied = e.copied;
     if (e.dict) c->dict = std::make_unique<Dictionary>(*e.dict);
     return c;
 }
@@ -36,6 +37,15 @@ Dictionary::Dictionary(const Dictionary& o)
 {
     for (const auto& e : o.entries_) entries_.push_back(copyEntry(*e));
     reparent();
+}
+
+void Dictionary::markCopied()
+{
+    for (auto& e : entries_)
+    {
+        e->copied = true;
+        if (e->dict) e->dict->markCopied();
+    }
 }
 
 Dictionary::Dictionary(Dictionary&& o) noexcept

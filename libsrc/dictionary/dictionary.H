@@ -46,6 +46,7 @@ public:
     TokenList tokens;                 // primitive entry
     std::unique_ptr<Dictionary> dict; // sub-dictionary entry (tokens empty)
     mutable bool read = false;
+    bool copied = false; // made by a $macro copy of another entry (not its own text)
 
     bool isDict() const { return bool(dict); }
 };
@@ -213,6 +214,8 @@ public:
     // Path of this dictionary below the top one ("a.b"; "" for the top).
     std::string scope() const;
     const std::vector<std::unique_ptr<Entry>>& entries() const { return entries_; }
+    // Flags every entry (recursively) as a $macro copy (the parser's `$large;` and `key $dict;`).
+    void markCopied();
 
 private:
     void reparent();

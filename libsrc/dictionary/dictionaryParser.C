@@ -149,6 +149,7 @@ private:
             {
                 ref->read = true;
                 e->dict = std::make_unique<Dictionary>(*ref->dict);
+                e->dict->markCopied();
                 setParent(*e->dict, dict);
                 dict.addEntry(std::move(e), state_.inputMode);
                 return;
@@ -174,7 +175,8 @@ private:
             e->line = sub->line;
             e->isPattern = sub->isPattern;
             e->tokens = sub->tokens;
-            if (sub->dict) { e->dict = std::make_unique<Dictionary>(*sub->dict); setParent(*e->dict, dict); }
+            e->copied = true;
+            if (sub->dict) { e->dict = std::make_unique<Dictionary>(*sub->dict); e->dict->markCopied(); setParent(*e->dict, dict); }
             dict.addEntry(std::move(e), "merge");
         }
         if (pos_ < t_.size() && t_[pos_].isPunctuation(';')) ++pos_;

@@ -13,8 +13,9 @@
 // back atomically with the file's own FoamFile header. -set refuses a key that does not
 // exist (a typo in a sweep script must not add a new, unused entry): use -add for that.
 // An edit of an entry that sits on one line is made in the text itself, so comments,
-// $macros and #includes elsewhere stay as they were; any other edit rewrites the file
-// as read, i.e. with $macros and #include expanded (and comments dropped).
+// $macros and #includes elsewhere stay as they were (and an entry that copies the edited
+// one, small { $large; }, follows it); any other edit rewrites the file as read, i.e. with
+// $macros and #include expanded (and comments dropped).
 // Errors go to stderr with exit status 1.
 
 #include "application.H"
@@ -153,12 +154,14 @@ void writeBack(const Dictionary& dict, const std::filesystem::path& file)
 
 // Edit the file's text in place when the entry sits on one line of this file: replace
 // its value (or drop the line), keeping comments, $macros and #includes elsewhere. Used
-// only if the edited text parses to exactly what the edited dictionary holds; returns
-// false (the caller rewrites the whole file) otherwise.
+// only if the edited text parses and holds the edited entry as the edited dictionary does
+// (or lacks it, for a removal); entries that copy it through a $macro (small { $large; })
+// follow it, as the text says they should, and a note says so. Returns false (the caller
+// rewrites the whole file) otherwise.
 bool editInPlace(const std::filesystem::path& file, const Entry& e, const std::string* newValue,
-                 const Dictionary& expected)
+                 Dictionary& expected, const std::vector<std::string>& parts)
 {
-    if (e.isDict() || e.line <= 0 || e.isPattern) return false;
+    if (e.isDict() || e.line <= 0 || e.isPattern || e.copied) return false; // a copy's line is its original's
     std::error_code ec;
     if (!std::filesystem::equivalent(std::filesystem::path(e.file), file, ec)) return false;
     for (const Token& t : e.tokens)
@@ -193,8 +196,17 @@ bool editInPlace(const std::filesystem::path& file, const Entry& e, const std::s
     }
     try
     {
-        const Dictionary check = Dictionary::parse(edited, file.string());
-        if (check.str() != expected.str()) return false;
+        Dictionary check = Dictionary::parse(edited, file.string());
+        if (check.str() != expected.str())
+        {
+            Dictionary* a = parentOf(check, parts, false);
+            Dictionary* b = parentOf(expected, parts, false);
+            const Entry* x = a ? a->findEntry(parts.back()) : nullptr;
+            const Entry* y = b ? b->findEntry(parts.back()) : nullptr;
+            if (bool(x) != bool(y) || (x && (x->isDict() || valueText(*x) != valueText(*y)))) return false;
+            std::cerr << "packDict: note: " << file.string() << ": entries that copy '" << joinScope(parts, parts.size())
+                      << "' through a $macro follow the edit\n";
+        }
     }
     catch (const FatalError&)
     {
@@ -264,6 +276,7 @@ int main(int argc, char* argv[])
                 before->line = e->line;
                 before->isPattern = e->isPattern;
                 before->tokens = e->tokens;
+                before->copied = e->copied;
             }
             if (args.found("remove"))
             {
@@ -298,7 +311,7 @@ int main(int argc, char* argv[])
             const std::string value =
                 args.found("set") ? args.get("set") : args.found("add") ? args.get("add") : "";
             if (before && value.find_first_of("{}\n") == std::string::npos
-                && editInPlace(file, *before, args.found("remove") ? nullptr : &value, dict))
+                && editInPlace(file, *before, args.found("remove") ? nullptr : &value, dict, parts))
                 return 0;
             writeBack(dict, file);
             return 0;

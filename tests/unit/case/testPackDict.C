@@ -118,6 +118,33 @@ TEST(PackDict, EditsRoundTrip)
         EXPECT_EQ(e.path().filename(), "controlDict");
 }
 
+// Fact: an entry that others copy through a $macro is edited in the text, so the copies
+// follow it as the file says (OpenFOAM's foamDictionary does the same): dt -> deltaT $dt,
+// and large/Y -> small { $large; }. The macros stay in the text; a note says they follow.
+// (Before, the whole file was rewritten with the macros expanded: small kept the old Y.)
+TEST(PackDict, MacroCopiesFollowTheEdit)
+{
+    TempCase c;
+    c.write("system/controlDict", controlDictText);
+    const Result r = packDict(c, "system/controlDict -entry dt -set 2e-9");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("through a $macro follow the edit"), std::string::npos) << r.err;
+    EXPECT_EQ(packDict(c, "system/controlDict -entry deltaT -value").out, "2e-9\n");
+    EXPECT_NE(slurp(c.dir() / "system/controlDict").find("deltaT          $dt;"), std::string::npos);
+    EXPECT_NE(slurp(c.dir() / "system/controlDict").find("// s, a comment that stays"), std::string::npos);
+
+    c.write("constant/particleProperties", "species\n{\n    large\n    {\n        Y 1e6 [Pa];\n        nu 0.3;\n    }\n"
+                                           "    small\n    {\n        $large;\n    }\n}\n");
+    ASSERT_EQ(packDict(c, "constant/particleProperties -entry species/large/Y -set '1e8 [Pa]'").status, 0);
+    EXPECT_EQ(packDict(c, "constant/particleProperties -entry species/small/Y -value").out, "1e8 [Pa]\n");
+    EXPECT_NE(slurp(c.dir() / "constant/particleProperties").find("$large;"), std::string::npos);
+    // Editing the copy itself (small/Y does not sit on a line of its own) rewrites the file
+    // expanded, and only small changes.
+    ASSERT_EQ(packDict(c, "constant/particleProperties -entry species/small/Y -set '1e7 [Pa]'").status, 0);
+    EXPECT_EQ(packDict(c, "constant/particleProperties -entry species/small/Y -value").out, "1e7 [Pa]\n");
+    EXPECT_EQ(packDict(c, "constant/particleProperties -entry species/large/Y -value").out, "1e8 [Pa]\n");
+}
+
 // Fact: errors exit non-zero with a message and leave the file untouched.
 TEST(PackDict, ErrorsExitNonZero)
 {
