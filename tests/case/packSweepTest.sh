@@ -4,13 +4,7 @@
 # wrote equals p N), results.dat, skipping finished cases, resuming a killed one from its
 # latest time, the SLURM script, and a bad axis entry refused with the file and the entry.
 #   packSweepTest.sh <project dir> <dir of packFoam> <dir of initPack> <dir of packDict>
-set -u
-src=$1
-export PATH="$src/applications/utilities/packSweep:$2:$3:$4:$PATH"
-export PACKFOAM_PROJECT_DIR=$src PACKFOAM_ETC=$src/etc OMP_NUM_THREADS=1
-work=$(mktemp -d /tmp/packSweepTest.XXXXXX)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/scriptSetup.sh" packSweepTest "$@"
 
 t=$work/template
 mkdir -p "$t"

@@ -5,13 +5,7 @@
 # strength on every pair) and at the paper's eps = 10 with kappa (lennardJonesGap on, zeta > 0
 # once two spheres are within the cutoff: they start 0-minGap apart in a dense little box).
 #   paperTutorialsTest.sh <project dir> <dir of packFoam> <dir of initPack> <dir of packDict>
-set -u
-src=$1
-export PATH="$src/applications/utilities/packSweep:$2:$3:$4:$PATH"
-export PACKFOAM_PROJECT_DIR=$src PACKFOAM_ETC=$src/etc OMP_NUM_THREADS=1
-work=$(mktemp -d /tmp/paperTutorialsTest.XXXXXX)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/scriptSetup.sh" paperTutorialsTest "$@"
 
 t=$work/binaryPack
 cp -r "$src/tutorials/paper/binaryPack" "$t" || fail "copy"
