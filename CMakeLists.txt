@@ -25,6 +25,15 @@ if(PACKFOAM_MPI)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# std::sqrt need not set errno (packFoam never reads it): without this GCC cannot vectorise a
+# loop with a square root (the contact pass's lanes, contactForces.H). Results are unchanged.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-fno-math-errno)
+endif()
+# Eigen's own vectorisation of unaligned fixed-size objects (a 3-vector's dot product in a
+# 2 + 1 packet) makes every loop over 3-vectors unvectorisable for GCC ("no vectype"); packFoam
+# vectorises across contacts instead (contactForces.H). Same in every translation unit.
+add_compile_definitions(EIGEN_UNALIGNED_VECTORIZE=0)
 # -march=native: AVX2/AVX-512 and FMA for the contact kernels (doc/performance.md gives the
 # gain). Results then differ from a generic build in the last bits (FMA contraction), so
 # bitwise restarts need the same binary, as they always did. -DPACKFOAM_NATIVE=OFF for a

@@ -37,8 +37,21 @@ struct ConstantTorqueRolling
     PACKFOAM_INLINE void torque(const PairCoefficients& c, const ContactGeometry& g, scalar normalForce,
                                 scalar dt, ContactResult& r) const
     {
-        r.torqueOnI += term(c.rolling, g.Ri, g.inertiaI, g.omegaI, g.inverseSpinI, normalForce, dt);
-        if (g.inertiaJ > 0) r.torqueOnJ += term(c.rolling, g.Rj, g.inertiaJ, g.omegaJ, g.inverseSpinJ, normalForce, dt);
+        // Branch-free (contactForces.H evaluates several contacts at once): a wall (I_j = 0)
+        // gets a zero coefficient instead of a skipped line.
+        r.torqueOnI -= coefficient(c.rolling, g.Ri, g.inertiaI, g.omegaI, g.inverseSpinI, normalForce, dt) * g.omegaI;
+        const scalar cJ = coefficient(c.rolling, g.Rj, g.inertiaJ, g.omegaJ, g.inverseSpinJ, normalForce, dt);
+        r.torqueOnJ -= (g.inertiaJ > 0 ? cJ : scalar(0)) * g.omegaJ;
+    }
+    // min(muR R Fn / |omega|, I / (6 dt)): the torque is -coefficient omega. 1/|omega| from the
+    // caller when given (>= 0), else computed here (a select, so no branch either way).
+    static PACKFOAM_INLINE scalar coefficient(scalar muR, scalar R, scalar inertia, const vector& omega,
+                                              scalar inverseSpin, scalar Fn, scalar dt)
+    {
+        const scalar w2 = inverseSpin < 0 ? omega.squaredNorm() : scalar(0);
+        const scalar own = w2 > 0 ? 1 / std::sqrt(w2 > 0 ? w2 : scalar(1)) : scalar(0);
+        const scalar s = inverseSpin < 0 ? own : inverseSpin;
+        return std::min(muR * R * Fn * s, inertia / (6 * dt));
     }
     // -muR R Fn omega / max(|omega|, omegaC) written as -omega min(muR R Fn / |omega|, I / (6 dt))
     // (omegaC = 6 muR R Fn dt / I), so that with 1/|omega| given (inverseSpin >= 0) a contact
@@ -46,12 +59,7 @@ struct ConstantTorqueRolling
     static PACKFOAM_INLINE vector term(scalar muR, scalar R, scalar inertia, const vector& omega, scalar inverseSpin,
                                        scalar Fn, scalar dt)
     {
-        if (inverseSpin < 0)
-        {
-            const scalar w = omega.norm();
-            inverseSpin = w > 0 ? 1 / w : scalar(0);
-        }
-        return -std::min(muR * R * Fn * inverseSpin, inertia / (6 * dt)) * omega;
+        return -coefficient(muR, R, inertia, omega, inverseSpin, Fn, dt) * omega;
     }
     static vector term(scalar muR, scalar R, scalar inertia, const vector& omega, scalar Fn, scalar dt)
     {
@@ -68,7 +76,7 @@ struct ViscousRolling
                                 scalar, ContactResult& r) const
     {
         r.torqueOnI -= c.rolling * g.Ri * normalForce * g.omegaI;
-        if (g.inertiaJ > 0) r.torqueOnJ -= c.rolling * g.Rj * normalForce * g.omegaJ;
+        r.torqueOnJ -= (g.inertiaJ > 0 ? c.rolling * g.Rj * normalForce : scalar(0)) * g.omegaJ; // 0 for a wall
     }
 };
 

@@ -23,35 +23,35 @@ struct MindlinDeresiewicz
 {
     static constexpr const char* typeName = "mindlinDeresiewicz";
 
-    // Updates deltaT, returns the tangential force on i; sets `sliding`.
+    // Updates deltaT, returns the tangential force on i; sets `sliding`. Written without
+    // branches (selects only), so that the contact pass can evaluate several contacts in
+    // one vector instruction (contactForces.H); the cases are those of Eq 5 and 8.
     PACKFOAM_INLINE vector force(const PairCoefficients& c, const ContactGeometry& g, scalar normalForce,
                                  scalar dt, vector& deltaT, bool& sliding) const
     {
         // Rotate the history into the current tangent plane, keeping its length
-        // (one square root and one division: sqrt(|deltaT|^2 / |projected|^2)).
+        // (one square root and one division: sqrt(|deltaT|^2 / |projected|^2)); a history
+        // along n (or none) is dropped.
         const scalar length2 = deltaT.squaredNorm();
-        if (length2 > 0)
-        {
-            deltaT -= deltaT.dot(g.n) * g.n;
-            const scalar projected2 = deltaT.squaredNorm();
-            deltaT *= projected2 > 0 ? std::sqrt(length2 / projected2) : scalar(0);
-        }
+        deltaT -= deltaT.dot(g.n) * g.n;
+        const scalar projected2 = deltaT.squaredNorm();
+        const bool rotate = projected2 > 0;
+        const scalar keepLength = std::sqrt(length2 / (rotate ? projected2 : scalar(1)));
+        deltaT *= rotate ? keepLength : scalar(0);
         deltaT += g.tangentialVelocity() * dt;
         const scalar deltaMax = c.deltaMaxFactor * g.deltaN;
         const scalar d2 = deltaT.squaredNorm();
-        sliding = false;
-        if (!(d2 > 0) || deltaMax <= 0) return vector::Zero();
-        const scalar inverseD = 1 / std::sqrt(d2);
-        if (d2 >= deltaMax * deltaMax)
-        {
-            // Sliding: |Ft| = mu |Fn| against deltaT, which is held at deltaMax.
-            sliding = true;
-            const vector Ft = (-c.mu * normalForce * inverseD) * deltaT;
-            deltaT *= deltaMax * inverseD;
-            return Ft;
-        }
-        const scalar s = 1 - d2 * inverseD / deltaMax; // 1 - |deltaT|/deltaMax
-        return (-c.mu * normalForce * (1 - s * std::sqrt(s)) * inverseD) * deltaT;
+        // No displacement or no friction: no force, history kept as it is.
+        const bool active = d2 > 0 && deltaMax > 0;
+        const scalar inverseD = active ? 1 / std::sqrt(active ? d2 : scalar(1)) : scalar(0);
+        // Sliding (|deltaT| >= deltaMax): |Ft| = mu |Fn| against deltaT, held at deltaMax.
+        sliding = active && d2 >= deltaMax * deltaMax;
+        // Sticking: |Ft| = mu |Fn| [1 - s^(3/2)], s = 1 - |deltaT| / deltaMax (Eq 5).
+        const scalar s = sliding ? scalar(0) : 1 - d2 * inverseD / (active ? deltaMax : scalar(1));
+        const scalar mobilised = sliding ? scalar(1) : 1 - s * std::sqrt(s);
+        const vector Ft = (-c.mu * normalForce * mobilised * inverseD) * deltaT;
+        deltaT *= sliding ? deltaMax * inverseD : scalar(1);
+        return Ft;
     }
     // Initial tangential stiffness d|Ft|/d|deltaT| at |deltaT| = 0: 3/2 mu Fn / deltaMax.
     static scalar stiffness(const PairCoefficients& c, scalar normalForce, scalar deltaN)
