@@ -129,7 +129,7 @@ inline std::size_t findContacts(const ParticleCloud& c, NeighbourList& list, std
 }
 
 // Pass 2: the forces of contacts [begin, end) of pass 1, `lanes` at a time. A batch's inputs
-// are gathered into lane arrays (a fully unrolled scalar loop), the contact model runs over
+// are gathered into lane arrays (a scalar loop; unrolling it was measured 2x slower), the contact model runs over
 // the lanes in one loop that the compiler vectorises (the sub-models are branch-free, see
 // mindlinDeresiewicz.H), and `deliver(q, forceOnI, torqueOnI, torqueOnJ)` hands each result
 // back in contact order. A lane's result is bitwise that of the contact evaluated alone
@@ -162,7 +162,6 @@ PACKFOAM_INLINE void contactBatches(const Model& model, const CoefficientTable& 
         enum { fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz, ox, oy, oz, ratio, slides, nOut };
         alignas(64) scalar in[nIn][lanes];
         alignas(64) scalar out[nOut][lanes];
-//#pragma GCC unroll 8
         for (int l = 0; l < lanes; ++l)
         {
             const std::size_t q = b + std::size_t(l < used ? l : 0); // idle lanes repeat lane 0
