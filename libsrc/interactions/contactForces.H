@@ -366,7 +366,10 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
         const int tid = 0;
         const int team = 1;
 #endif
-        ContactStatistics& local = perThread[std::size_t(tid)];
+        // Counted on this thread's stack, stored once at the end: the threads' entries of
+        // perThread share a cache line, and updating them per batch was measured to make two
+        // threads slower than one (false sharing).
+        ContactStatistics local;
         const std::size_t begin = n * std::size_t(tid) / std::size_t(team);
         const std::size_t end = n * std::size_t(tid + 1) / std::size_t(team);
         const std::size_t out = std::size_t(list.offset()[begin]);
@@ -401,6 +404,7 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
             F[p] = f;
             T[p] = t;
         }
+        perThread[std::size_t(tid)] = local;
     }
     for (const auto& l : perThread)
     {
