@@ -310,7 +310,7 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
     scalar* inverseSpin = nullptr;
     if constexpr (Model::usesInverseSpin)
     {
-        if (nThreads > 1) computeInverseSpin(c, scratch.inverseSpin, nThreads);
+        if (nThreads > 1) scratch.inverseSpin.resize(n); // filled inside the parallel region
         inverseSpin = scratch.inverseSpin.data();
     }
     scratch.pair.resize(m + 1);
@@ -348,10 +348,10 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
         return s;
     }
 
-    // Threaded: thread t takes the particles [n t / T, n (t + 1) / T), i.e. the listed pairs
-    // from offset[its first particle] on, finds and evaluates its contacts into that stretch of
-    // the scratch arrays, then (after a barrier) every particle sums its contacts in the serial
-    // order.
+    // Threaded: thread t takes the particles whose listed pairs are the t-th of T equal shares
+    // (from offset[its first particle] on), finds and evaluates its contacts into that stretch
+    // of the scratch arrays, then (after a barrier) every particle sums its contacts in the
+    // serial order.
     scratch.contactOf.resize(m + 1);
     scratch.force.resize(m + 1);
     scratch.torqueI.resize(m + 1);
@@ -370,8 +370,23 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
         // perThread share a cache line, and updating them per batch was measured to make two
         // threads slower than one (false sharing).
         ContactStatistics local;
-        const std::size_t begin = n * std::size_t(tid) / std::size_t(team);
-        const std::size_t end = n * std::size_t(tid + 1) / std::size_t(team);
+        // Split by listed pairs, not by particles: after the spatial re-sort the particles at
+        // the top of a pile (the end of the order) have fewer neighbours, and an equal split
+        // by count left one thread waiting a fifth of the pass at the barrier (measured).
+        const auto splitAt = [&](int t) {
+            const int target = int(m * std::size_t(t) / std::size_t(team));
+            const auto& o = list.offset();
+            return t == team ? n : std::size_t(std::lower_bound(o.begin(), o.begin() + long(n), target) - o.begin());
+        };
+        const std::size_t begin = splitAt(tid);
+        const std::size_t end = splitAt(tid + 1);
+        if constexpr (Model::usesInverseSpin)
+        {
+            // Every particle's 1/|omega| before any contact reads it (the barrier of `omp for`).
+            const auto& omega = c.omega();
+#pragma omp for schedule(static)
+            for (std::size_t p = 0; p < n; ++p) inverseSpin[p] = inverseSpinOf(omega[p]);
+        }
         const std::size_t out = std::size_t(list.offset()[begin]);
         const std::size_t found = findContacts(c, list, begin, end, out, history, true, scratch);
         contactBatches(model, coeffs, c, list, scratch, inverseSpin, false, out, out + found, dt, history, local,
