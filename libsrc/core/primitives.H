@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry> // cross products
+#include <cstddef>
 #include <cstdint>
 
 // Force inlining of the per-contact kernels (the compiler otherwise keeps the tangential
@@ -30,5 +31,11 @@ using relScalar = double;
 #endif
 
 constexpr scalar pi = 3.14159265358979323846;
+
+// Fewest particles for which a cheap per-particle loop (a kick, the drift, the rebuild test:
+// a few ns per particle) gets its own OpenMP parallel region. Opening one costs 2-30 us
+// (spinning or sleeping threads); at 5000 particles the loop is ~5 us of work, and seven such
+// regions per step made two threads slower than one (doc/performance.md).
+constexpr std::size_t cheapLoopThreshold = 100000;
 
 } // namespace packFoam

@@ -19,13 +19,13 @@ inline void kick(ParticleCloud& c, scalar halfDt, bool rotation)
     auto& U = c.U();
     const auto& F = c.force();
     const auto& m = c.mass();
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > cheapLoopThreshold)
     for (std::size_t p = 0; p < n; ++p) U[p] += (halfDt / m[p]) * F[p];
     if (!rotation) return;
     auto& w = c.omega();
     const auto& T = c.torque();
     const auto& I = c.inertia();
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > cheapLoopThreshold)
     for (std::size_t p = 0; p < n; ++p) w[p] += (halfDt / I[p]) * T[p];
 }
 
@@ -34,7 +34,7 @@ inline void drift(ParticleCloud& c, scalar dt)
     const std::size_t n = c.size();
     auto& x = c.position();
     const auto& U = c.U();
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > cheapLoopThreshold)
     for (std::size_t p = 0; p < n; ++p) x[p] += dt * U[p];
 }
 

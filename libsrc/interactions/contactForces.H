@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #ifdef PACKFOAM_OPENMP
@@ -50,6 +51,11 @@ struct PairResults
     std::vector<scalar> distance2;          // |ri - rj|^2
     std::vector<int> contactOf;             // per listed pair: its contact, or -1 (threaded pass)
     std::vector<vector> force, torqueI, torqueJ; // per contact (threaded pass)
+    std::vector<int> wallParticle, wallFace;     // per wall contact: particle, face (2 axis + side)
+    std::vector<vector> wallForce, wallTorque;   // per wall contact (threaded pass)
+    std::vector<int> wallFirst;                  // per particle: its first wall contact (threaded pass)
+    std::vector<std::uint8_t> wallCount;         // per particle: its number of wall contacts
+    std::vector<std::uint8_t> wallTouch;         // per particle: the faces it touches (bit per face)
     std::vector<scalar> inverseSpin; // 1/|omega| per particle (0 at rest), if the rolling model uses it
 };
 
@@ -128,19 +134,126 @@ inline std::size_t findContacts(const ParticleCloud& c, NeighbourList& list, std
     return found - out;
 }
 
-// Pass 2: the forces of contacts [begin, end) of pass 1, `lanes` at a time. A batch's inputs
-// are gathered into lane arrays (a scalar loop; unrolling it was measured 2x slower), the contact model runs over
-// the lanes in one loop that the compiler vectorises (the sub-models are branch-free, see
-// mindlinDeresiewicz.H), and `deliver(q, forceOnI, torqueOnI, torqueOnJ)` hands each result
-// back in contact order. A lane's result is bitwise that of the contact evaluated alone
-// (IEEE square roots and divisions, no contraction), so results do not depend on batching.
+// ---- Pass 2: contacts evaluated `lanes` at a time ----------------------------------------
+// A batch's inputs are gathered into lane rows (a scalar loop; unrolling it was measured 2x
+// slower), then the contact model runs over the lanes in one loop that the compiler vectorises
+// (the sub-models are branch-free, see mindlinDeresiewicz.H). A lane's result is bitwise that
+// of the contact evaluated alone (IEEE square roots and divisions, no contraction), so results
+// do not depend on the batching.
+constexpr int contactLanes = 8;
+
+struct LaneRows
+{
+    // Inputs: the contact geometry of contact.H, the pair's coefficients, the history.
+    enum { nx, ny, nz, deltaN, Ri, Rj, leverI, leverJ, effectiveRadius, vx, vy, vz, wix, wiy, wiz, wjx, wjy, wjz,
+           Ii, Ij, si, sj, E, gammaN, mu, deltaMaxFactor, rolling, tx, ty, tz, nIn };
+    // Outputs: force and torques, the new history, overlap / R, sliding (1) or not (0).
+    enum { fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz, ox, oy, oz, ratio, slides, nOut };
+    alignas(64) scalar in[nIn][contactLanes];
+    alignas(64) scalar out[nOut][contactLanes];
+
+    void setCoefficients(int l, const PairCoefficients& pc)
+    {
+        in[E][l] = pc.E;
+        in[gammaN][l] = pc.gammaN;
+        in[mu][l] = pc.mu;
+        in[deltaMaxFactor][l] = pc.deltaMaxFactor;
+        in[rolling][l] = pc.rolling;
+    }
+};
+
+// The contact model on every lane. GCC vectorises this loop (8 lanes of AVX-512, or 2 x 4 of
+// AVX2) with `-fno-math-errno` and EIGEN_UNALIGNED_VECTORIZE=0 (CMakeLists.txt). Not `omp
+// simd`: it turns the Eigen locals into per-lane arrays that have no vector type. Members are
+// set component by component: a whole-vector copy is an aggregate copy, which also stops it.
+template<class Model>
+PACKFOAM_INLINE void evaluateLanes(const Model& model, LaneRows& rows, scalar dt)
+{
+    using L = LaneRows;
+    auto& in = rows.in;
+    auto& out = rows.out;
+#pragma GCC ivdep
+    for (int l = 0; l < contactLanes; ++l)
+    {
+        ContactGeometry g;
+        g.n.x() = in[L::nx][l];
+        g.n.y() = in[L::ny][l];
+        g.n.z() = in[L::nz][l];
+        g.deltaN = in[L::deltaN][l];
+        g.Ri = in[L::Ri][l];
+        g.Rj = in[L::Rj][l];
+        g.leverI = in[L::leverI][l];
+        g.leverJ = in[L::leverJ][l];
+        g.effectiveRadius = in[L::effectiveRadius][l];
+        g.vij.x() = in[L::vx][l];
+        g.vij.y() = in[L::vy][l];
+        g.vij.z() = in[L::vz][l];
+        g.omegaI.x() = in[L::wix][l];
+        g.omegaI.y() = in[L::wiy][l];
+        g.omegaI.z() = in[L::wiz][l];
+        g.omegaJ.x() = in[L::wjx][l];
+        g.omegaJ.y() = in[L::wjy][l];
+        g.omegaJ.z() = in[L::wjz][l];
+        g.inertiaI = in[L::Ii][l];
+        g.inertiaJ = in[L::Ij][l];
+        g.inverseSpinI = in[L::si][l];
+        g.inverseSpinJ = in[L::sj][l];
+        PairCoefficients pc;
+        pc.E = in[L::E][l];
+        pc.gammaN = in[L::gammaN][l];
+        pc.mu = in[L::mu][l];
+        pc.deltaMaxFactor = in[L::deltaMaxFactor][l];
+        pc.rolling = in[L::rolling][l];
+        vector deltaT;
+        deltaT.x() = in[L::tx][l];
+        deltaT.y() = in[L::ty][l];
+        deltaT.z() = in[L::tz][l];
+        const ContactResult r = model.compute(pc, g, dt, deltaT);
+        out[L::ox][l] = deltaT.x();
+        out[L::oy][l] = deltaT.y();
+        out[L::oz][l] = deltaT.z();
+        out[L::fx][l] = r.forceOnI.x();
+        out[L::fy][l] = r.forceOnI.y();
+        out[L::fz][l] = r.forceOnI.z();
+        out[L::tix][l] = r.torqueOnI.x();
+        out[L::tiy][l] = r.torqueOnI.y();
+        out[L::tiz][l] = r.torqueOnI.z();
+        out[L::tjx][l] = r.torqueOnJ.x();
+        out[L::tjy][l] = r.torqueOnJ.y();
+        out[L::tjz][l] = r.torqueOnJ.z();
+        // overlap over the smaller radius (a wall, Rj = 0: over Ri)
+        const scalar smaller = g.Rj > 0 && g.Rj < g.Ri ? g.Rj : g.Ri;
+        out[L::ratio][l] = g.deltaN / smaller;
+        out[L::slides][l] = r.sliding ? 1 : 0;
+    }
+}
+
+// Statistics of the used lanes; `particleOf(l)` is the particle to name for the largest overlap.
+template<class ParticleOf>
+PACKFOAM_INLINE void countLanes(const LaneRows& rows, int used, const ParticleCloud& c, ContactStatistics& stats,
+                                ParticleOf&& particleOf)
+{
+    for (int l = 0; l < used; ++l)
+    {
+        stats.sliding += rows.out[LaneRows::slides][l] > 0 ? 1 : 0;
+        if (rows.out[LaneRows::ratio][l] > stats.maxOverlapRatio)
+        {
+            stats.maxOverlapRatio = rows.out[LaneRows::ratio][l];
+            stats.maxOverlapParticle = c.origId()[particleOf(l)];
+        }
+    }
+}
+
+// The particle-particle contacts [begin, end) of pass 1; `deliver(q, forceOnI, torqueOnI,
+// torqueOnJ)` hands each result back in contact order.
 template<class Model, class Deliver>
 PACKFOAM_INLINE void contactBatches(const Model& model, const CoefficientTable& coeffs, const ParticleCloud& c,
                                     NeighbourList& list, PairResults& s, scalar* inverseSpin, bool lazySpin,
                                     std::size_t begin, std::size_t end, scalar dt, bool history,
                                     ContactStatistics& stats, Deliver&& deliver)
 {
-    constexpr int lanes = 8;
+    using L = LaneRows;
+    constexpr int lanes = contactLanes;
     const scalar* R = c.radius().data();
     const vector* U = c.U().data();
     const std::vector<vector>& omegas = c.omega();
@@ -153,144 +266,168 @@ PACKFOAM_INLINE void contactBatches(const Model& model, const CoefficientTable& 
     const vector* separation = s.separation.data();
     const scalar* distance2 = s.distance2.data();
     vector* deltaTs = history ? list.deltaT().data() : nullptr;
+    LaneRows rows;
+    auto& in = rows.in;
+    auto& out = rows.out;
+    alignas(64) scalar r2[lanes];
     for (std::size_t b = begin; b < end; b += lanes)
     {
         const int used = int(std::min<std::size_t>(lanes, end - b));
-        // The inputs, one row of `lanes` per quantity.
-        enum { dx, dy, dz, r2, Ri, Rj, vx, vy, vz, wix, wiy, wiz, wjx, wjy, wjz, Ii, Ij, si, sj,
-               E, gammaN, mu, deltaMaxFactor, rolling, tx, ty, tz, nIn };
-        enum { fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz, ox, oy, oz, ratio, slides, nOut };
-        alignas(64) scalar in[nIn][lanes];
-        alignas(64) scalar out[nOut][lanes];
         for (int l = 0; l < lanes; ++l)
         {
             const std::size_t q = b + std::size_t(l < used ? l : 0); // idle lanes repeat lane 0
             const std::size_t i = std::size_t(first[q]), j = std::size_t(second[q]);
             const vector& d = separation[q];
-            in[dx][l] = d.x(); in[dy][l] = d.y(); in[dz][l] = d.z();
-            in[r2][l] = distance2[q];
-            in[Ri][l] = R[i]; in[Rj][l] = R[j];
-            in[vx][l] = U[i].x() - U[j].x(); in[vy][l] = U[i].y() - U[j].y(); in[vz][l] = U[i].z() - U[j].z();
-            in[wix][l] = omega[i].x(); in[wiy][l] = omega[i].y(); in[wiz][l] = omega[i].z();
-            in[wjx][l] = omega[j].x(); in[wjy][l] = omega[j].y(); in[wjz][l] = omega[j].z();
-            in[Ii][l] = inertia[i]; in[Ij][l] = inertia[j];
-            in[si][l] = !inverseSpin ? scalar(-1) : lazySpin ? spinOf(inverseSpin, omegas, i) : inverseSpin[i];
-            in[sj][l] = !inverseSpin ? scalar(-1) : lazySpin ? spinOf(inverseSpin, omegas, j) : inverseSpin[j];
-            const PairCoefficients& pc = coeffs.between(type[i], type[j]);
-            in[E][l] = pc.E; in[gammaN][l] = pc.gammaN; in[mu][l] = pc.mu;
-            in[deltaMaxFactor][l] = pc.deltaMaxFactor; in[rolling][l] = pc.rolling;
+            in[L::nx][l] = d.x(); in[L::ny][l] = d.y(); in[L::nz][l] = d.z(); // made unit below
+            r2[l] = distance2[q];
+            in[L::Ri][l] = R[i]; in[L::Rj][l] = R[j];
+            in[L::vx][l] = U[i].x() - U[j].x(); in[L::vy][l] = U[i].y() - U[j].y(); in[L::vz][l] = U[i].z() - U[j].z();
+            in[L::wix][l] = omega[i].x(); in[L::wiy][l] = omega[i].y(); in[L::wiz][l] = omega[i].z();
+            in[L::wjx][l] = omega[j].x(); in[L::wjy][l] = omega[j].y(); in[L::wjz][l] = omega[j].z();
+            in[L::Ii][l] = inertia[i]; in[L::Ij][l] = inertia[j];
+            in[L::si][l] = !inverseSpin ? scalar(-1) : lazySpin ? spinOf(inverseSpin, omegas, i) : inverseSpin[i];
+            in[L::sj][l] = !inverseSpin ? scalar(-1) : lazySpin ? spinOf(inverseSpin, omegas, j) : inverseSpin[j];
+            rows.setCoefficients(l, coeffs.between(type[i], type[j]));
             const vector t = deltaTs ? deltaTs[pairs[q]] : vector::Zero();
-            in[tx][l] = t.x(); in[ty][l] = t.y(); in[tz][l] = t.z();
+            in[L::tx][l] = t.x(); in[L::ty][l] = t.y(); in[L::tz][l] = t.z();
         }
-        // GCC vectorises this loop (8 lanes of AVX-512, or 2 x 4 of AVX2) with `-fno-math-errno` and
-        // EIGEN_UNALIGNED_VECTORIZE=0 (CMakeLists.txt). Not `omp simd`: it turns the Eigen locals
-        // into per-lane arrays that have no vector type. Members are set component by
-        // component: a whole-vector copy is an aggregate copy, which also stops it.
+        // The pair geometry (contact.H), vectorised as evaluateLanes is.
 #pragma GCC ivdep
         for (int l = 0; l < lanes; ++l)
         {
-            const scalar dist = std::sqrt(in[r2][l]);
+            const scalar dist = std::sqrt(r2[l]);
             const scalar inverseDist = 1 / dist;
-            const scalar sumR = in[Ri][l] + in[Rj][l];
-            ContactGeometry g;
-            g.n.x() = in[dx][l] * inverseDist;
-            g.n.y() = in[dy][l] * inverseDist;
-            g.n.z() = in[dz][l] * inverseDist;
-            g.deltaN = sumR - dist; // Eq 4
-            g.Ri = in[Ri][l];
-            g.Rj = in[Rj][l];
-            g.leverI = (in[r2][l] + in[Ri][l] * in[Ri][l] - in[Rj][l] * in[Rj][l]) * (scalar(0.5) * inverseDist);
-            g.leverJ = dist - g.leverI;
-            g.effectiveRadius = in[Ri][l] * in[Rj][l] / sumR;
-            g.vij.x() = in[vx][l];
-            g.vij.y() = in[vy][l];
-            g.vij.z() = in[vz][l];
-            g.omegaI.x() = in[wix][l];
-            g.omegaI.y() = in[wiy][l];
-            g.omegaI.z() = in[wiz][l];
-            g.omegaJ.x() = in[wjx][l];
-            g.omegaJ.y() = in[wjy][l];
-            g.omegaJ.z() = in[wjz][l];
-            g.inertiaI = in[Ii][l];
-            g.inertiaJ = in[Ij][l];
-            g.inverseSpinI = in[si][l];
-            g.inverseSpinJ = in[sj][l];
-            PairCoefficients pc;
-            pc.E = in[E][l];
-            pc.gammaN = in[gammaN][l];
-            pc.mu = in[mu][l];
-            pc.deltaMaxFactor = in[deltaMaxFactor][l];
-            pc.rolling = in[rolling][l];
-            vector deltaT;
-            deltaT.x() = in[tx][l];
-            deltaT.y() = in[ty][l];
-            deltaT.z() = in[tz][l];
-            const ContactResult r = model.compute(pc, g, dt, deltaT);
-            out[ox][l] = deltaT.x(); out[oy][l] = deltaT.y(); out[oz][l] = deltaT.z();
-            out[fx][l] = r.forceOnI.x(); out[fy][l] = r.forceOnI.y(); out[fz][l] = r.forceOnI.z();
-            out[tix][l] = r.torqueOnI.x(); out[tiy][l] = r.torqueOnI.y(); out[tiz][l] = r.torqueOnI.z();
-            out[tjx][l] = r.torqueOnJ.x(); out[tjy][l] = r.torqueOnJ.y(); out[tjz][l] = r.torqueOnJ.z();
-            out[ratio][l] = g.deltaN / (in[Ri][l] < in[Rj][l] ? in[Ri][l] : in[Rj][l]);
-            out[slides][l] = r.sliding ? 1 : 0;
+            const scalar Ri = in[L::Ri][l], Rj = in[L::Rj][l];
+            const scalar sumR = Ri + Rj;
+            in[L::nx][l] *= inverseDist;
+            in[L::ny][l] *= inverseDist;
+            in[L::nz][l] *= inverseDist;
+            in[L::deltaN][l] = sumR - dist; // Eq 4
+            const scalar leverI = (r2[l] + Ri * Ri - Rj * Rj) * (scalar(0.5) * inverseDist);
+            in[L::leverI][l] = leverI;
+            in[L::leverJ][l] = dist - leverI;
+            in[L::effectiveRadius][l] = Ri * Rj / sumR;
         }
+        evaluateLanes(model, rows, dt);
         for (int l = 0; l < used; ++l)
         {
             const std::size_t q = b + std::size_t(l);
-            if (deltaTs) deltaTs[pairs[q]] = vector(out[ox][l], out[oy][l], out[oz][l]);
-            deliver(q, vector(out[fx][l], out[fy][l], out[fz][l]), vector(out[tix][l], out[tiy][l], out[tiz][l]),
-                    vector(out[tjx][l], out[tjy][l], out[tjz][l]));
-            stats.sliding += out[slides][l] > 0 ? 1 : 0;
-            if (out[ratio][l] > stats.maxOverlapRatio)
-            {
-                stats.maxOverlapRatio = out[ratio][l];
-                stats.maxOverlapParticle = c.origId()[std::size_t(first[q])];
-            }
+            if (deltaTs) deltaTs[pairs[q]] = vector(out[L::ox][l], out[L::oy][l], out[L::oz][l]);
+            deliver(q, vector(out[L::fx][l], out[L::fy][l], out[L::fz][l]),
+                    vector(out[L::tix][l], out[L::tiy][l], out[L::tiz][l]),
+                    vector(out[L::tjx][l], out[L::tjy][l], out[L::tjz][l]));
         }
+        countLanes(rows, used, c, stats, [&](int l) { return std::size_t(first[b + std::size_t(l)]); });
         stats.contacts += used;
     }
 }
 
-template<class Model>
-PACKFOAM_INLINE void wallContactsOf(const Model& model, const CoefficientTable& coeffs, ParticleCloud& c,
-                                    WallContacts& walls, const Box& box, scalar* inverseSpin, std::size_t p,
-                                    scalar dt, vector& F, vector& T, ContactStatistics& s)
+// ---- Walls ---------------------------------------------------------------------------------
+// Wall contacts of the particles [begin, end), found as the pairs are (a cheap test, then only
+// the contacts are evaluated) and appended at out, out + 1, ... as (particle, face), by particle
+// then face. A face the particle has left loses its history (Eq 6); WallContacts remembers
+// which faces may hold some, so a particle far from every wall costs no history read.
+inline std::size_t findWallContacts(const ParticleCloud& c, WallContacts& walls, const Box& box, std::size_t begin,
+                                    std::size_t end, std::size_t out, PairResults& s)
 {
-    const vector& x = c.position()[p];
-    const scalar R = c.radius()[p];
-    for (const int f : walls.wallFaces())
+    const vector* x = c.position().data();
+    const scalar* R = c.radius().data();
+    const std::vector<int>& faces = walls.wallFaces();
+    // Which faces each particle touches, one face at a time over all particles (a loop the
+    // compiler vectorises), as a bit mask per particle.
+    std::uint8_t* touch = s.wallTouch.data(); // sized by the caller (threads share it)
+    std::fill(touch + begin, touch + end, std::uint8_t(0));
+    for (const int f : faces)
     {
         const int axis = f / 2;
         const bool minSide = (f % 2) == 0;
-        const scalar h = minSide ? x[axis] - box.min()[axis] : box.max()[axis] - x[axis];
-        vector& deltaT = walls.deltaT(p, f);
-        if (h >= R)
+        const scalar sign = minSide ? 1 : -1;
+        const scalar plane = minSide ? box.min()[axis] : box.max()[axis];
+        const std::uint8_t bit = std::uint8_t(1u << f);
+        for (std::size_t p = begin; p < end; ++p)
         {
-            if (deltaT.x() != 0 || deltaT.y() != 0 || deltaT.z() != 0) deltaT = vector::Zero(); // read, write rarely
-            continue;
+            const scalar h = sign * (x[p][axis] - plane); // the centre's height above the wall
+            touch[p] |= h < R[p] ? bit : std::uint8_t(0);
         }
-        ContactGeometry g;
-        g.n = vector::Zero();
-        g.n[axis] = minSide ? 1 : -1; // from the wall into the box
-        g.deltaN = R - h;
-        g.Ri = R;
-        g.Rj = 0;
-        g.leverI = h;
-        g.leverJ = 0;
-        g.effectiveRadius = R;
-        g.vij = c.U()[p];
-        g.omegaI = c.omega()[p];
-        g.inertiaI = c.inertia()[p];
-        if (inverseSpin) g.inverseSpinI = spinOf(inverseSpin, c.omega(), p);
-        const ContactResult r = model.compute(coeffs.withWall(c.typeId()[p]), g, dt, deltaT);
-        F += r.forceOnI;
-        T += r.torqueOnI;
-        ++s.wallContacts;
-        if (r.sliding) ++s.sliding;
-        if (g.deltaN / R > s.maxOverlapRatio)
+    }
+    std::size_t found = out;
+    for (std::size_t p = begin; p < end; ++p)
+    {
+        std::uint8_t& held = walls.held(p);
+        if ((touch[p] | held) == 0) continue; // most particles: no wall, no history
+        if (held & ~touch[p]) // a contact has just ended: its history goes
+            for (const int f : faces)
+                if ((held & ~touch[p]) & (1u << f)) walls.deltaT(p, f) = vector::Zero();
+        for (const int f : faces)
+            if (touch[p] & (1u << f))
+            {
+                s.wallParticle[found] = int(p);
+                s.wallFace[found] = f;
+                ++found;
+            }
+        held = touch[p];
+    }
+    return found - out;
+}
+
+// The wall contacts [begin, end) of findWallContacts, `lanes` at a time, as pairs with a sphere
+// of infinite radius that does not move (R = Ri, lever h, no second body: contact.H);
+// `deliver(w, force, torque)` hands each result back in contact order.
+template<class Model, class Deliver>
+PACKFOAM_INLINE void wallBatches(const Model& model, const CoefficientTable& coeffs, const ParticleCloud& c,
+                                 WallContacts& walls, const Box& box, PairResults& s, scalar* inverseSpin,
+                                 bool lazySpin, std::size_t begin, std::size_t end, scalar dt,
+                                 ContactStatistics& stats, Deliver&& deliver)
+{
+    using L = LaneRows;
+    constexpr int lanes = contactLanes;
+    const auto& x = c.position();
+    const auto& R = c.radius();
+    const auto& U = c.U();
+    const auto& omega = c.omega();
+    LaneRows rows;
+    auto& in = rows.in;
+    auto& out = rows.out;
+    for (std::size_t b = begin; b < end; b += lanes)
+    {
+        const int used = int(std::min<std::size_t>(lanes, end - b));
+        for (int l = 0; l < lanes; ++l)
         {
-            s.maxOverlapRatio = g.deltaN / R;
-            s.maxOverlapParticle = c.origId()[p];
+            const std::size_t w = b + std::size_t(l < used ? l : 0); // idle lanes repeat lane 0
+            const std::size_t p = std::size_t(s.wallParticle[w]);
+            const int f = s.wallFace[w], axis = f / 2;
+            const bool minSide = (f % 2) == 0;
+            const scalar h = minSide ? x[p][axis] - box.min()[axis] : box.max()[axis] - x[p][axis];
+            in[L::nx][l] = axis == 0 ? (minSide ? 1 : -1) : 0; // from the wall into the box
+            in[L::ny][l] = axis == 1 ? (minSide ? 1 : -1) : 0;
+            in[L::nz][l] = axis == 2 ? (minSide ? 1 : -1) : 0;
+            in[L::deltaN][l] = R[p] - h;
+            in[L::Ri][l] = R[p];
+            in[L::Rj][l] = 0;
+            in[L::leverI][l] = h;
+            in[L::leverJ][l] = 0;
+            in[L::effectiveRadius][l] = R[p];
+            in[L::vx][l] = U[p].x(); in[L::vy][l] = U[p].y(); in[L::vz][l] = U[p].z();
+            in[L::wix][l] = omega[p].x(); in[L::wiy][l] = omega[p].y(); in[L::wiz][l] = omega[p].z();
+            in[L::wjx][l] = in[L::wjy][l] = in[L::wjz][l] = 0;
+            in[L::Ii][l] = c.inertia()[p];
+            in[L::Ij][l] = 0;
+            in[L::si][l] = !inverseSpin ? scalar(-1) : lazySpin ? spinOf(inverseSpin, omega, p) : inverseSpin[p];
+            in[L::sj][l] = 0;
+            rows.setCoefficients(l, coeffs.withWall(c.typeId()[p]));
+            const vector& t = walls.deltaT(p, f);
+            in[L::tx][l] = t.x(); in[L::ty][l] = t.y(); in[L::tz][l] = t.z();
         }
+        evaluateLanes(model, rows, dt);
+        for (int l = 0; l < used; ++l)
+        {
+            const std::size_t w = b + std::size_t(l);
+            walls.deltaT(std::size_t(s.wallParticle[w]), s.wallFace[w]) = vector(out[L::ox][l], out[L::oy][l], out[L::oz][l]);
+            deliver(w, vector(out[L::fx][l], out[L::fy][l], out[L::fz][l]),
+                    vector(out[L::tix][l], out[L::tiy][l], out[L::tiz][l]));
+        }
+        countLanes(rows, used, c, stats, [&](int l) { return std::size_t(s.wallParticle[b + std::size_t(l)]); });
+        stats.wallContacts += used;
     }
 }
 
@@ -307,6 +444,7 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
     auto& T = c.torque();
     ContactStatistics s;
     const bool history = !list.deltaT().empty();
+    walls.resize(n);
     scalar* inverseSpin = nullptr;
     if constexpr (Model::usesInverseSpin)
     {
@@ -318,6 +456,10 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
     scratch.second.resize(m + 1);
     scratch.separation.resize(m + 1);
     scratch.distance2.resize(m + 1);
+    const std::size_t wallSlots = walls.wallFaces().size() * n + 1;
+    scratch.wallParticle.resize(wallSlots);
+    scratch.wallFace.resize(wallSlots);
+    scratch.wallTouch.resize(n);
 
     if (nThreads <= 1)
     {
@@ -327,16 +469,18 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
             T[p] = vector::Zero();
         }
         const std::size_t found = findContacts(c, list, 0, n, 0, history, false, scratch);
+        const std::size_t foundWalls = findWallContacts(c, walls, box, 0, n, 0, scratch);
+        bool lazySpin = false;
         if constexpr (Model::usesInverseSpin)
         {
             // Dense (most particles touch): all at once, in one vectorised loop; dilute: each
             // particle's at its first contact (-1: not yet). The same bits either way.
-            if (2 * found >= n) computeInverseSpin(c, scratch.inverseSpin, 1);
+            lazySpin = 2 * (found + foundWalls) < n;
+            if (!lazySpin) computeInverseSpin(c, scratch.inverseSpin, 1);
             else scratch.inverseSpin.assign(n, scalar(-1));
             inverseSpin = scratch.inverseSpin.data();
         }
-        contactBatches(model, coeffs, c, list, scratch, inverseSpin, inverseSpin && 2 * found < n, 0, found, dt,
-                       history, s,
+        contactBatches(model, coeffs, c, list, scratch, inverseSpin, lazySpin, 0, found, dt, history, s,
                        [&](std::size_t q, const vector& f, const vector& tI, const vector& tJ) {
                            const std::size_t i = std::size_t(scratch.first[q]), j = std::size_t(scratch.second[q]);
                            F[i] += f;
@@ -344,19 +488,29 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
                            T[i] += tI;
                            T[j] += tJ;
                        });
-        for (std::size_t p = 0; p < n; ++p) wallContactsOf(model, coeffs, c, walls, box, inverseSpin, p, dt, F[p], T[p], s);
+        wallBatches(model, coeffs, c, walls, box, scratch, inverseSpin, lazySpin, 0, foundWalls, dt, s,
+                    [&](std::size_t w, const vector& f, const vector& t) {
+                        const std::size_t p = std::size_t(scratch.wallParticle[w]);
+                        F[p] += f;
+                        T[p] += t;
+                    });
         return s;
     }
 
     // Threaded: thread t takes the particles whose listed pairs are the t-th of T equal shares
-    // (from offset[its first particle] on), finds and evaluates its contacts into that stretch
-    // of the scratch arrays, then (after a barrier) every particle sums its contacts in the
-    // serial order.
+    // (from offset[its first particle] on), finds and evaluates its contacts and wall contacts
+    // into its stretch of the scratch arrays, then (after a barrier) every particle sums its
+    // contacts in the serial order: pairs as the higher index, as the lower, then walls by face.
     scratch.contactOf.resize(m + 1);
     scratch.force.resize(m + 1);
     scratch.torqueI.resize(m + 1);
     scratch.torqueJ.resize(m + 1);
+    scratch.wallForce.resize(wallSlots);
+    scratch.wallTorque.resize(wallSlots);
+    scratch.wallFirst.resize(n);
+    scratch.wallCount.resize(n);
     std::vector<ContactStatistics> perThread(std::size_t(std::max(1, nThreads)));
+    const std::size_t nFaces = walls.wallFaces().size();
 #pragma omp parallel num_threads(nThreads)
     {
 #ifdef PACKFOAM_OPENMP
@@ -395,6 +549,23 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
                            scratch.torqueI[q] = tI;
                            scratch.torqueJ[q] = tJ;
                        });
+        const std::size_t wallOut = nFaces * begin;
+        const std::size_t foundWalls = findWallContacts(c, walls, box, begin, end, wallOut, scratch);
+        wallBatches(model, coeffs, c, walls, box, scratch, inverseSpin, false, wallOut, wallOut + foundWalls, dt, local,
+                    [&](std::size_t w, const vector& f, const vector& t) {
+                        scratch.wallForce[w] = f;
+                        scratch.wallTorque[w] = t;
+                    });
+        // p's wall contacts are [wallFirst[p], wallFirst[p] + wallCount[p]).
+        {
+            std::size_t w = wallOut;
+            for (std::size_t p = begin; p < end; ++p)
+            {
+                scratch.wallFirst[p] = int(w);
+                while (w < wallOut + foundWalls && std::size_t(scratch.wallParticle[w]) == p) ++w;
+                scratch.wallCount[p] = std::uint8_t(std::size_t(w) - std::size_t(scratch.wallFirst[p]));
+            }
+        }
 #pragma omp barrier
 #pragma omp for schedule(static)
         for (std::size_t p = 0; p < n; ++p)
@@ -415,7 +586,11 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
                 f += scratch.force[std::size_t(q)];
                 t += scratch.torqueI[std::size_t(q)];
             }
-            wallContactsOf(model, coeffs, c, walls, box, inverseSpin, p, dt, f, t, local);
+            for (int w = scratch.wallFirst[p]; w < scratch.wallFirst[p] + scratch.wallCount[p]; ++w)
+            {
+                f += scratch.wallForce[std::size_t(w)];
+                t += scratch.wallTorque[std::size_t(w)];
+            }
             F[p] = f;
             T[p] = t;
         }

@@ -15,9 +15,14 @@ WallContacts::WallContacts(const Box& box)
 void WallContacts::permute(const std::vector<std::size_t>& order)
 {
     std::vector<vector> out(deltaT_.size());
+    std::vector<std::uint8_t> held(held_.size(), 0);
     for (std::size_t k = 0; k < order.size(); ++k)
+    {
         for (int f = 0; f < 6; ++f) out[6 * k + std::size_t(f)] = deltaT_[6 * order[k] + std::size_t(f)];
+        held[k] = held_[order[k]];
+    }
     deltaT_.swap(out);
+    held_.swap(held);
 }
 
 ContactHistory WallContacts::exportHistory(const ParticleCloud& cloud) const

@@ -10,6 +10,7 @@
 #include "contactHistory.H"
 #include "particleCloud.H"
 
+#include <cstdint>
 #include <vector>
 
 namespace packFoam
@@ -20,8 +21,21 @@ class WallContacts
 public:
     explicit WallContacts(const Box& box);
 
-    void resize(std::size_t nParticles) { deltaT_.resize(6 * nParticles, vector::Zero()); }
-    vector& deltaT(std::size_t particle, int face) { return deltaT_[6 * particle + std::size_t(face)]; }
+    void resize(std::size_t nParticles)
+    {
+        deltaT_.resize(6 * nParticles, vector::Zero());
+        held_.resize(nParticles, 0);
+    }
+    // A writable slot marks its face as possibly holding history (see held).
+    vector& deltaT(std::size_t particle, int face)
+    {
+        held_[particle] |= std::uint8_t(1u << face);
+        return deltaT_[6 * particle + std::size_t(face)];
+    }
+    const vector& deltaT(std::size_t particle, int face) const { return deltaT_[6 * particle + std::size_t(face)]; }
+    // Bit f set: face f of this particle may hold a nonzero history (all others are zero), so
+    // the contact pass reads a particle's history only where it touched a wall last step.
+    std::uint8_t& held(std::size_t particle) { return held_[particle]; }
     const std::vector<int>& wallFaces() const { return faces_; }
 
     // Follow a re-sorting of the particles (new k is old order[k]).
@@ -34,6 +48,7 @@ public:
 private:
     std::vector<int> faces_;
     std::vector<vector> deltaT_;
+    std::vector<std::uint8_t> held_;
 };
 
 } // namespace packFoam

@@ -44,7 +44,7 @@ bool NeighbourList::needsRebuild(const std::vector<vector>& positions) const
     const scalar limit2 = 0.25 * skin_ * skin_;
     const std::size_t n = positions.size();
     int rebuild = 0;
-#pragma omp parallel for reduction(| : rebuild) schedule(static) if (n > 4096)
+#pragma omp parallel for reduction(| : rebuild) schedule(static) if (n > cheapLoopThreshold)
     for (std::size_t i = 0; i < n; ++i)
         if ((positions[i] - positionAtBuild_[i]).squaredNorm() > limit2) rebuild = 1;
     return rebuild != 0;

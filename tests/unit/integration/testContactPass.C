@@ -4,9 +4,10 @@
 // plain pair order. A two-species scene with its own coefficients per species pair, random
 // overlaps, velocities, spins and tangential history, periodic on x and y (shifted pairs),
 // in a dense (most particles touch: 1/|omega| computed for all) and a dilute (a few
-// contacts: computed at first use) configuration, with contact counts that are not
-// multiples of the lane width. Also: listed pairs out of contact lose their history, and
-// one and two threads give bitwise identical forces.
+// contacts: computed at first use) configuration, with spheres on the floor and the ceiling,
+// and contact counts that are not multiples of the lane width. Also: listed pairs and wall
+// faces out of contact lose their history, and one and two threads give bitwise identical
+// forces.
 #include "scene.H"
 
 #include <random>
@@ -28,8 +29,8 @@ struct Scene
     CoefficientTable coeffs;
 };
 
-// n spheres of radius 2 or 1.2 um at random positions away from the z walls; `spread`
-// scales the random positions: small spread = dense (many overlaps).
+// n spheres of radius 2 or 1.2 um at random positions in a layer `height` thick (thin = dense,
+// many overlaps), one in ten touching the floor and one in twenty the ceiling.
 Scene makeScene(int n, scalar height, unsigned seed)
 {
     Scene s;
@@ -40,7 +41,9 @@ Scene makeScene(int n, scalar height, unsigned seed)
     {
         const int type = p % 2;
         const scalar R = type == 0 ? 2e-6 : 1.2e-6;
-        const vector x(30e-6 * u(rng), 30e-6 * u(rng), 5e-6 + height * u(rng));
+        vector x(30e-6 * u(rng), 30e-6 * u(rng), 5e-6 + height * u(rng));
+        if (p % 10 == 3) x.z() = 0.9 * R;          // touching the floor
+        if (p % 20 == 7) x.z() = 60e-6 - 0.95 * R; // touching the ceiling
         s.cloud.addParticle(x, R, type, label(1000 + p), 0.01 * vector(nd(rng), nd(rng), nd(rng)),
                             1e3 * vector(nd(rng), nd(rng), nd(rng)));
     }
@@ -65,11 +68,13 @@ void randomHistory(NeighbourList& list, unsigned seed)
 struct Reference
 {
     std::vector<vector> F, T;
-    long contacts = 0;
-    std::vector<vector> deltaT; // per listed pair, after the step
+    long contacts = 0, wallContacts = 0;
+    std::vector<vector> deltaT;     // per listed pair, after the step
+    std::vector<vector> wallDeltaT; // per particle and face, after the step
 };
 
-Reference bruteForce(const Scene& s, const NeighbourList& list, const vector& gravity, scalar dt)
+Reference bruteForce(const Scene& s, const NeighbourList& list, const std::vector<vector>& wallHistory,
+                     const vector& gravity, scalar dt)
 {
     const ParticleCloud& c = s.cloud;
     const std::size_t n = c.size();
@@ -77,6 +82,7 @@ Reference bruteForce(const Scene& s, const NeighbourList& list, const vector& gr
     ref.F.assign(n, vector::Zero());
     ref.T.assign(n, vector::Zero());
     ref.deltaT = list.deltaT();
+    ref.wallDeltaT = wallHistory;
     const Model model;
     for (std::size_t i = 0; i < n; ++i) ref.F[i] = c.mass()[i] * gravity;
     const vector L = s.box.span();
@@ -115,6 +121,26 @@ Reference bruteForce(const Scene& s, const NeighbourList& list, const vector& gr
             ref.T[j] += r.torqueOnJ;
             ++ref.contacts;
         }
+    // Walls (z faces 4 and 5): a sphere of infinite radius that does not move (contact.H).
+    for (std::size_t p = 0; p < n; ++p)
+        for (int f = 4; f < 6; ++f)
+        {
+            const scalar R = c.radius()[p];
+            const scalar h = f == 4 ? c.position()[p].z() - s.box.min().z() : s.box.max().z() - c.position()[p].z();
+            if (h >= R) continue;
+            ContactGeometry g;
+            g.n = vector(0, 0, f == 4 ? 1 : -1);
+            g.deltaN = R - h;
+            g.Ri = g.effectiveRadius = R;
+            g.leverI = h;
+            g.vij = c.U()[p];
+            g.omegaI = c.omega()[p];
+            g.inertiaI = c.inertia()[p];
+            const ContactResult r = model.compute(s.coeffs.withWall(c.typeId()[p]), g, dt, ref.wallDeltaT[6 * p + std::size_t(f)]);
+            ref.F[p] += r.forceOnI;
+            ref.T[p] += r.torqueOnI;
+            ++ref.wallContacts;
+        }
     return ref;
 }
 
@@ -134,15 +160,21 @@ void checkAgainstBruteForce(int n, scalar height, unsigned seed, bool expectDens
     ASSERT_TRUE(list.hasShift()) << "the scene should have pairs across the periodic sides";
     const vector gravity(0, 0, -9.81);
     const scalar dt = 2e-9;
-    const Reference ref = bruteForce(s, list, gravity, dt);
-    const std::vector<vector> historyBefore = list.deltaT();
-
     WallContacts walls(s.box);
     walls.resize(s.cloud.size());
+    std::vector<vector> wallHistory(6 * s.cloud.size(), vector::Zero());
+    std::mt19937_64 rng(seed + 2);
+    std::normal_distribution<scalar> nd(0, 1e-10);
+    for (std::size_t p = 0; p < s.cloud.size(); p += 3)
+        for (int f = 4; f < 6; ++f) walls.deltaT(p, f) = wallHistory[6 * p + std::size_t(f)] = vector(nd(rng), nd(rng), 0);
+    const Reference ref = bruteForce(s, list, wallHistory, gravity, dt);
+    const std::vector<vector> historyBefore = list.deltaT();
+    const WallContacts wallsBefore = walls;
     PairResults scratch;
     const ContactStatistics st = computeContactForces(Model(), s.coeffs, s.cloud, list, walls, s.box, gravity, dt, 1, scratch);
     EXPECT_EQ(st.contacts, ref.contacts);
-    EXPECT_EQ(st.wallContacts, 0);
+    EXPECT_EQ(st.wallContacts, ref.wallContacts);
+    EXPECT_GT(ref.wallContacts % 8, 0) << "choose a scene whose wall contact count leaves idle lanes";
     EXPECT_GT(ref.contacts % 8, 0) << "choose a scene whose contact count leaves idle lanes";
     EXPECT_EQ(2 * ref.contacts >= long(n), expectDense) << ref.contacts << " contacts of " << n << " particles";
 
@@ -167,14 +199,29 @@ void checkAgainstBruteForce(int n, scalar height, unsigned seed, bool expectDens
             EXPECT_LT((list.deltaT()[k] - ref.deltaT[k]).norm(), 1e-12 * ref.deltaT[k].norm() + 1e-30) << "slot " << k;
     }
     EXPECT_GT(dropped, 0) << "the scene should list pairs that do not touch";
+    long wallDropped = 0;
+    for (std::size_t p = 0; p < s.cloud.size(); ++p)
+        for (int f = 4; f < 6; ++f)
+        {
+            const vector& expected = ref.wallDeltaT[6 * p + std::size_t(f)];
+            const vector& got = static_cast<const WallContacts&>(walls).deltaT(p, f);
+            const scalar h = f == 4 ? s.cloud.position()[p].z() : 60e-6 - s.cloud.position()[p].z();
+            if (h >= s.cloud.radius()[p])
+            {
+                EXPECT_EQ(got, vector::Zero()) << "particle " << p << " face " << f << " kept its history off the wall";
+                wallDropped += static_cast<const WallContacts&>(wallsBefore).deltaT(p, f) != vector::Zero();
+            }
+            else
+                EXPECT_LT((got - expected).norm(), 1e-12 * expected.norm() + 1e-30) << "particle " << p << " face " << f;
+        }
+    EXPECT_GT(wallDropped, 0) << "the scene should have wall history to drop";
 
     // Two threads: the same bits.
     Scene s2 = makeScene(n, height, seed);
     NeighbourList list2(0.3e-6);
     list2.build(s2.cloud, s2.box);
     randomHistory(list2, seed + 1);
-    WallContacts walls2(s2.box);
-    walls2.resize(s2.cloud.size());
+    WallContacts walls2 = wallsBefore;
     PairResults scratch2;
     const ContactStatistics st2 =
         computeContactForces(Model(), s2.coeffs, s2.cloud, list2, walls2, s2.box, gravity, dt, 2, scratch2);
@@ -187,6 +234,7 @@ void checkAgainstBruteForce(int n, scalar height, unsigned seed, bool expectDens
         EXPECT_EQ(s2.cloud.torque()[p], s.cloud.torque()[p]) << "particle " << p;
     }
     EXPECT_EQ(list2.deltaT(), list.deltaT());
+    EXPECT_EQ(st2.wallContacts, st.wallContacts);
 }
 
 } // namespace
