@@ -310,8 +310,15 @@ void splitBenchmark(benchmark::State& bs, const Scene* scene, int threads)
         const double listB = bytes(list.offset()) + bytes(list.partner()) + bytes(list.shift()) +
                              bytes(list.reverseOffset()) + bytes(list.reversePair()) + n * sizeof(vector) +
                              2 * m * sizeof(label);
-        const double historyB = bytes(list.deltaT()) + 6 * n * sizeof(vector);
-        const double scratchB = bytes(scratch.force) + bytes(scratch.torqueI) + bytes(scratch.torqueJ);
+        const double historyB = bytes(list.deltaT()) + 6 * n * sizeof(vector) + n; // + WallContacts::held
+        // The contact pass's scratch (PairResults): the compacted contacts and wall contacts,
+        // 1/|omega|, and in the threaded pass the per-contact results and the wall bookkeeping.
+        const double scratchB = bytes(scratch.pair) + bytes(scratch.first) + bytes(scratch.second) +
+                                bytes(scratch.separation) + bytes(scratch.distance2) + bytes(scratch.contactOf) +
+                                bytes(scratch.force) + bytes(scratch.torqueI) + bytes(scratch.torqueJ) +
+                                bytes(scratch.wallParticle) + bytes(scratch.wallFace) + bytes(scratch.wallForce) +
+                                bytes(scratch.wallTorque) + bytes(scratch.wallFirst) + bytes(scratch.wallCount) +
+                                bytes(scratch.wallTouch) + bytes(scratch.inverseSpin);
         bs.counters["bytes_cloud"] = cloudB / n;
         bs.counters["bytes_list"] = listB / n;
         bs.counters["bytes_history"] = historyB / n;
