@@ -76,12 +76,12 @@ PACKFOAM_INLINE scalar spinOf(scalar* inverseSpin, const std::vector<vector>& om
     return inverseSpin[p];
 }
 
-inline void computeInverseSpin(const ParticleCloud& c, std::vector<scalar>& inverseSpin, int nThreads)
+// Every particle's (the serial pass on a dense bed; the threaded pass does this in its region).
+inline void computeInverseSpin(const ParticleCloud& c, std::vector<scalar>& inverseSpin)
 {
     const std::size_t n = c.size();
     inverseSpin.resize(n);
     const auto& omega = c.omega();
-#pragma omp parallel for num_threads(nThreads) schedule(static) if (nThreads > 1)
     for (std::size_t p = 0; p < n; ++p) inverseSpin[p] = inverseSpinOf(omega[p]);
 }
 
@@ -152,6 +152,29 @@ struct LaneRows
     alignas(64) scalar in[nIn][contactLanes];
     alignas(64) scalar out[nOut][contactLanes];
 
+    // A 3-vector in rows row, row + 1, row + 2 (x, y, z: consecutive above). Set component by
+    // component: a whole-vector copy inside evaluateLanes is an aggregate copy, which stops GCC
+    // from vectorising the loop.
+    PACKFOAM_INLINE void put(int row, int l, const vector& v)
+    {
+        in[row][l] = v.x();
+        in[row + 1][l] = v.y();
+        in[row + 2][l] = v.z();
+    }
+    PACKFOAM_INLINE void take(vector& v, int row, int l) const
+    {
+        v.x() = in[row][l];
+        v.y() = in[row + 1][l];
+        v.z() = in[row + 2][l];
+    }
+    PACKFOAM_INLINE void give(int row, int l, const vector& v)
+    {
+        out[row][l] = v.x();
+        out[row + 1][l] = v.y();
+        out[row + 2][l] = v.z();
+    }
+    vector result(int row, int l) const { return vector(out[row][l], out[row + 1][l], out[row + 2][l]); }
+
     void setCoefficients(int l, const PairCoefficients& pc)
     {
         in[E][l] = pc.E;
@@ -164,8 +187,7 @@ struct LaneRows
 
 // The contact model on every lane. GCC vectorises this loop (8 lanes of AVX-512, or 2 x 4 of
 // AVX2) with `-fno-math-errno` and EIGEN_UNALIGNED_VECTORIZE=0 (CMakeLists.txt). Not `omp
-// simd`: it turns the Eigen locals into per-lane arrays that have no vector type. Members are
-// set component by component: a whole-vector copy is an aggregate copy, which also stops it.
+// simd`: it turns the Eigen locals into per-lane arrays that have no vector type.
 template<class Model>
 PACKFOAM_INLINE void evaluateLanes(const Model& model, LaneRows& rows, scalar dt)
 {
@@ -176,24 +198,16 @@ PACKFOAM_INLINE void evaluateLanes(const Model& model, LaneRows& rows, scalar dt
     for (int l = 0; l < contactLanes; ++l)
     {
         ContactGeometry g;
-        g.n.x() = in[L::nx][l];
-        g.n.y() = in[L::ny][l];
-        g.n.z() = in[L::nz][l];
+        rows.take(g.n, L::nx, l);
         g.deltaN = in[L::deltaN][l];
         g.Ri = in[L::Ri][l];
         g.Rj = in[L::Rj][l];
         g.leverI = in[L::leverI][l];
         g.leverJ = in[L::leverJ][l];
         g.effectiveRadius = in[L::effectiveRadius][l];
-        g.vij.x() = in[L::vx][l];
-        g.vij.y() = in[L::vy][l];
-        g.vij.z() = in[L::vz][l];
-        g.omegaI.x() = in[L::wix][l];
-        g.omegaI.y() = in[L::wiy][l];
-        g.omegaI.z() = in[L::wiz][l];
-        g.omegaJ.x() = in[L::wjx][l];
-        g.omegaJ.y() = in[L::wjy][l];
-        g.omegaJ.z() = in[L::wjz][l];
+        rows.take(g.vij, L::vx, l);
+        rows.take(g.omegaI, L::wix, l);
+        rows.take(g.omegaJ, L::wjx, l);
         g.inertiaI = in[L::Ii][l];
         g.inertiaJ = in[L::Ij][l];
         g.inverseSpinI = in[L::si][l];
@@ -205,22 +219,12 @@ PACKFOAM_INLINE void evaluateLanes(const Model& model, LaneRows& rows, scalar dt
         pc.deltaMaxFactor = in[L::deltaMaxFactor][l];
         pc.rolling = in[L::rolling][l];
         vector deltaT;
-        deltaT.x() = in[L::tx][l];
-        deltaT.y() = in[L::ty][l];
-        deltaT.z() = in[L::tz][l];
+        rows.take(deltaT, L::tx, l);
         const ContactResult r = model.compute(pc, g, dt, deltaT);
-        out[L::ox][l] = deltaT.x();
-        out[L::oy][l] = deltaT.y();
-        out[L::oz][l] = deltaT.z();
-        out[L::fx][l] = r.forceOnI.x();
-        out[L::fy][l] = r.forceOnI.y();
-        out[L::fz][l] = r.forceOnI.z();
-        out[L::tix][l] = r.torqueOnI.x();
-        out[L::tiy][l] = r.torqueOnI.y();
-        out[L::tiz][l] = r.torqueOnI.z();
-        out[L::tjx][l] = r.torqueOnJ.x();
-        out[L::tjy][l] = r.torqueOnJ.y();
-        out[L::tjz][l] = r.torqueOnJ.z();
+        rows.give(L::ox, l, deltaT);
+        rows.give(L::fx, l, r.forceOnI);
+        rows.give(L::tix, l, r.torqueOnI);
+        rows.give(L::tjx, l, r.torqueOnJ);
         // overlap over the smaller radius (a wall, Rj = 0: over Ri)
         const scalar smaller = g.Rj > 0 && g.Rj < g.Ri ? g.Rj : g.Ri;
         out[L::ratio][l] = g.deltaN / smaller;
@@ -268,7 +272,6 @@ PACKFOAM_INLINE void contactBatches(const Model& model, const CoefficientTable& 
     vector* deltaTs = history ? list.deltaT().data() : nullptr;
     LaneRows rows;
     auto& in = rows.in;
-    auto& out = rows.out;
     alignas(64) scalar r2[lanes];
     for (std::size_t b = begin; b < end; b += lanes)
     {
@@ -277,19 +280,17 @@ PACKFOAM_INLINE void contactBatches(const Model& model, const CoefficientTable& 
         {
             const std::size_t q = b + std::size_t(l < used ? l : 0); // idle lanes repeat lane 0
             const std::size_t i = std::size_t(first[q]), j = std::size_t(second[q]);
-            const vector& d = separation[q];
-            in[L::nx][l] = d.x(); in[L::ny][l] = d.y(); in[L::nz][l] = d.z(); // made unit below
+            rows.put(L::nx, l, separation[q]); // made a unit vector below
             r2[l] = distance2[q];
             in[L::Ri][l] = R[i]; in[L::Rj][l] = R[j];
-            in[L::vx][l] = U[i].x() - U[j].x(); in[L::vy][l] = U[i].y() - U[j].y(); in[L::vz][l] = U[i].z() - U[j].z();
-            in[L::wix][l] = omega[i].x(); in[L::wiy][l] = omega[i].y(); in[L::wiz][l] = omega[i].z();
-            in[L::wjx][l] = omega[j].x(); in[L::wjy][l] = omega[j].y(); in[L::wjz][l] = omega[j].z();
+            rows.put(L::vx, l, U[i] - U[j]);
+            rows.put(L::wix, l, omega[i]);
+            rows.put(L::wjx, l, omega[j]);
             in[L::Ii][l] = inertia[i]; in[L::Ij][l] = inertia[j];
             in[L::si][l] = !inverseSpin ? scalar(-1) : lazySpin ? spinOf(inverseSpin, omegas, i) : inverseSpin[i];
             in[L::sj][l] = !inverseSpin ? scalar(-1) : lazySpin ? spinOf(inverseSpin, omegas, j) : inverseSpin[j];
             rows.setCoefficients(l, coeffs.between(type[i], type[j]));
-            const vector t = deltaTs ? deltaTs[pairs[q]] : vector::Zero();
-            in[L::tx][l] = t.x(); in[L::ty][l] = t.y(); in[L::tz][l] = t.z();
+            rows.put(L::tx, l, deltaTs ? deltaTs[pairs[q]] : vector::Zero());
         }
         // The pair geometry (contact.H), vectorised as evaluateLanes is.
 #pragma GCC ivdep
@@ -312,10 +313,8 @@ PACKFOAM_INLINE void contactBatches(const Model& model, const CoefficientTable& 
         for (int l = 0; l < used; ++l)
         {
             const std::size_t q = b + std::size_t(l);
-            if (deltaTs) deltaTs[pairs[q]] = vector(out[L::ox][l], out[L::oy][l], out[L::oz][l]);
-            deliver(q, vector(out[L::fx][l], out[L::fy][l], out[L::fz][l]),
-                    vector(out[L::tix][l], out[L::tiy][l], out[L::tiz][l]),
-                    vector(out[L::tjx][l], out[L::tjy][l], out[L::tjz][l]));
+            if (deltaTs) deltaTs[pairs[q]] = rows.result(L::ox, l);
+            deliver(q, rows.result(L::fx, l), rows.result(L::tix, l), rows.result(L::tjx, l));
         }
         countLanes(rows, used, c, stats, [&](int l) { return std::size_t(first[b + std::size_t(l)]); });
         stats.contacts += used;
@@ -387,7 +386,6 @@ PACKFOAM_INLINE void wallBatches(const Model& model, const CoefficientTable& coe
     const auto& omega = c.omega();
     LaneRows rows;
     auto& in = rows.in;
-    auto& out = rows.out;
     for (std::size_t b = begin; b < end; b += lanes)
     {
         const int used = int(std::min<std::size_t>(lanes, end - b));
@@ -407,24 +405,22 @@ PACKFOAM_INLINE void wallBatches(const Model& model, const CoefficientTable& coe
             in[L::leverI][l] = h;
             in[L::leverJ][l] = 0;
             in[L::effectiveRadius][l] = R[p];
-            in[L::vx][l] = U[p].x(); in[L::vy][l] = U[p].y(); in[L::vz][l] = U[p].z();
-            in[L::wix][l] = omega[p].x(); in[L::wiy][l] = omega[p].y(); in[L::wiz][l] = omega[p].z();
-            in[L::wjx][l] = in[L::wjy][l] = in[L::wjz][l] = 0;
+            rows.put(L::vx, l, U[p]);
+            rows.put(L::wix, l, omega[p]);
+            rows.put(L::wjx, l, vector::Zero());
             in[L::Ii][l] = c.inertia()[p];
             in[L::Ij][l] = 0;
             in[L::si][l] = !inverseSpin ? scalar(-1) : lazySpin ? spinOf(inverseSpin, omega, p) : inverseSpin[p];
             in[L::sj][l] = 0;
             rows.setCoefficients(l, coeffs.withWall(c.typeId()[p]));
-            const vector& t = walls.deltaT(p, f);
-            in[L::tx][l] = t.x(); in[L::ty][l] = t.y(); in[L::tz][l] = t.z();
+            rows.put(L::tx, l, static_cast<const WallContacts&>(walls).deltaT(p, f));
         }
         evaluateLanes(model, rows, dt);
         for (int l = 0; l < used; ++l)
         {
             const std::size_t w = b + std::size_t(l);
-            walls.deltaT(std::size_t(s.wallParticle[w]), s.wallFace[w]) = vector(out[L::ox][l], out[L::oy][l], out[L::oz][l]);
-            deliver(w, vector(out[L::fx][l], out[L::fy][l], out[L::fz][l]),
-                    vector(out[L::tix][l], out[L::tiy][l], out[L::tiz][l]));
+            walls.deltaT(std::size_t(s.wallParticle[w]), s.wallFace[w]) = rows.result(L::ox, l);
+            deliver(w, rows.result(L::fx, l), rows.result(L::tix, l));
         }
         countLanes(rows, used, c, stats, [&](int l) { return std::size_t(s.wallParticle[b + std::size_t(l)]); });
         stats.wallContacts += used;
@@ -476,7 +472,7 @@ ContactStatistics computeContactForces(const Model& model, const CoefficientTabl
             // Dense (most particles touch): all at once, in one vectorised loop; dilute: each
             // particle's at its first contact (-1: not yet). The same bits either way.
             lazySpin = 2 * (found + foundWalls) < n;
-            if (!lazySpin) computeInverseSpin(c, scratch.inverseSpin, 1);
+            if (!lazySpin) computeInverseSpin(c, scratch.inverseSpin);
             else scratch.inverseSpin.assign(n, scalar(-1));
             inverseSpin = scratch.inverseSpin.data();
         }
