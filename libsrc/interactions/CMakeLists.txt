@@ -1,5 +1,5 @@
 # Contact force models (one file each) and the pair kernel that combines them.
-add_library(packFoamInteractions material.C restitution.C
+add_library(packFoamInteractions pairMaterial.C restitution.C
   normal/hertzViscoelastic.C tangential/mindlinDeresiewicz.C rolling/rollingModels.C wallContacts.C interactionProperties.C
   cohesion/lennardJonesGap.C)
 target_include_directories(packFoamInteractions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -15,6 +15,7 @@
 #include "box.H"
 #include "coefficientTable.H"
 #include "contactModel.H"
+#include "contactStatistics.H"
 #include "neighbourList.H"
 #include "particleCloud.H"
 #include "wallContacts.H"
@@ -30,15 +31,6 @@
 
 namespace packFoam
 {
-
-struct ContactStatistics
-{
-    long contacts = 0;      // particle-particle
-    long wallContacts = 0;
-    long sliding = 0;
-    scalar maxOverlapRatio = 0; // max deltaN / min(Ri, Rj)
-    long maxOverlapParticle = -1; // origId of a particle in that contact
-};
 
 // The pairs found in contact by the overlap pass (pass 1), in list order, and what the
 // force pass (pass 2) made of them. Pass 1 does only the cheap distance test, branch-free,

@@ -26,7 +26,7 @@
 #pragma once
 
 #include "coefficientTable.H"
-#include "material.H"
+#include "pairMaterial.H"
 #include "modelRegistry.H"
 
 #include <filesystem>

@@ -2,7 +2,7 @@
 // (Table 1: rho = 2500/pi kg/m^3, Y = 1e8 Pa, xi = 0.3, mu = 0.3), one species.
 #pragma once
 
-#include "material.H"
+#include "pairMaterial.H"
 #include "restitution.H"
 #include "stepper.H"
 #include "timeStepAdvisor.H"

@@ -3,7 +3,7 @@
 // tangent plane keeps its length; the surface velocity of a rigidly rotating pair is zero
 // (no spurious tangential force); torques of Ft about each centre; rolling torque magnitude.
 #include "contactModel.H"
-#include "material.H"
+#include "pairMaterial.H"
 
 #include <gtest/gtest.h>
 #include <cmath>

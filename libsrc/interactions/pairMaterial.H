@@ -1,6 +1,4 @@
-// Material of a species (or of the walls): density, Young's modulus, Poisson ratio
-// (the paper's Table 1: rho = 2500/pi kg/m^3, Y = 1e8 Pa, xi = 0.3), and the modulus of a
-// pair of materials.
+// The modulus and Poisson ratio of a pair of materials (material.H).
 //
 // The paper's Eq 3 writes Fn = 2/3 E sqrt(R) deltaN^(3/2) with E = Y/(1 - xi^2) (Eq 7)
 // for two like spheres. Hertz's law is Fn = 4/3 E* sqrt(R) deltaN^(3/2) with
@@ -9,33 +7,10 @@
 // the same E (the paper's Table note a: walls share the particles' parameters).
 #pragma once
 
-#include "primitives.H"
-
-#include <string>
+#include "material.H"
 
 namespace packFoam
 {
-
-class Dictionary;
-
-struct Material
-{
-    scalar rho = 0; // [kg/m^3]
-    scalar Y = 0;   // [Pa]
-    scalar xi = 0;  // Poisson ratio [-]
-
-    // Reads rho [kg/m^3], Y [Pa], nu (Poisson ratio; `xi` accepted too) with units.
-    static Material fromDict(const Dictionary& dict);
-    scalar shearModulus() const { return Y / (2 * (1 + xi)); }
-};
-
-// A species as the time-step advisor sees it.
-struct SpeciesProperties
-{
-    std::string name;
-    scalar radius = 0; // smallest radius of the species [m]
-    Material material;
-};
 
 // E of Eq 3 for the pair (2 E*; = Y/(1 - xi^2) for like materials).
 scalar pairModulus(const Material& a, const Material& b);
