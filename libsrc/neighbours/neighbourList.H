@@ -76,4 +76,36 @@ private:
     ContactHistory pending_;
 };
 
+// Every listed pair (i < j by list order, k its list index) with its minimum-image
+// separation d = ri - rj (the pair's periodic shift applied) and |d|^2:
+//   visit(i, j, k, d, r2)
+// The one loop over a list's pairs that the contact pass, the cohesion pass and the
+// observers share; inlined, it costs what the hand-written loop cost.
+template<class Visit>
+PACKFOAM_INLINE void forEachListedPair(const ParticleCloud& c, const NeighbourList& list, std::size_t begin,
+                                       std::size_t end, Visit&& visit)
+{
+    const vector* x = c.position().data();
+    const int* offset = list.offset().data();
+    const int* partner = list.partner().data();
+    const vector* shift = list.hasShift() ? list.shift().data() : nullptr;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+        const vector xi = x[i];
+        for (int k = offset[i]; k < offset[i + 1]; ++k)
+        {
+            const std::size_t j = std::size_t(partner[k]);
+            vector d = xi - x[j];
+            if (shift) d -= shift[k];
+            visit(i, j, std::size_t(k), d, d.squaredNorm());
+        }
+    }
+}
+
+template<class Visit>
+PACKFOAM_INLINE void forEachListedPair(const ParticleCloud& c, const NeighbourList& list, Visit&& visit)
+{
+    forEachListedPair(c, list, 0, c.size(), visit);
+}
+
 } // namespace packFoam

@@ -112,4 +112,13 @@ private:
     std::vector<std::string> speciesNames_;
 };
 
+// The smallest radius of the cloud (0 for an empty cloud) [m]: the skin rules and the
+// contact-range choices of the stepper and the observers start from it.
+inline scalar smallestRadius(const ParticleCloud& c)
+{
+    scalar rmin = 0;
+    for (scalar r : c.radius()) rmin = rmin == 0 ? r : (r < rmin ? r : rmin);
+    return rmin;
+}
+
 } // namespace packFoam
