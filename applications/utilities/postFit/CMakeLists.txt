@@ -1,3 +1,3 @@
-add_executable(postFit postFit.C postFitData.C)
+add_executable(postFit postFit.C)
 target_link_libraries(postFit PRIVATE packFoamStatistics packFoamPostProcessing packFoamCase)
 install(TARGETS postFit RUNTIME DESTINATION bin)
