@@ -1,6 +1,6 @@
 // Bad input in constant/: packFoam stops before writing anything, with a
 // message a user can act on (FatalIOError: file, line, keyword).
-#include "caseTestHelpers.H"
+#include "tutorialCase.H"
 
 #include <gtest/gtest.h>
 
@@ -22,8 +22,8 @@ void makeCase(const TutorialCase& c)
 {
     PileSpec spec;
     spec.nz = 2;
-    const vector hi = writePile(c.dir(), spec);
-    c.write("constant/geometry", geometryText(hi));
+    const vector hi = writePile(c.path(), spec);
+    c.writeFile("constant/geometry", geometryText(hi));
     c.set("system/controlDict", "endTime", "1e-6");
     c.set("system/controlDict", "reportInterval", "100000; nThreads 1");
 }

@@ -2,7 +2,7 @@
 // Y = 1e8 Pa, gammaN = 5e-5 s, deltaT = 1e-6 s fixed) is a hard case: packFoam must refuse
 // it with the time-step advisor's diagnosis, never run into NaNs. The damping, not the
 // stiffness, sets the limit.
-#include "caseTestHelpers.H"
+#include "tutorialCase.H"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +19,8 @@ TEST(LiteralParameters, refusedWithTheAdvisorsDampingLimit)
 {
     TutorialCase c("literal");
     PileSpec spec;
-    const vector hi = writePile(c.dir(), spec);
-    c.write("constant/geometry", geometryText(hi));
+    const vector hi = writePile(c.path(), spec);
+    c.writeFile("constant/geometry", geometryText(hi));
     c.set("constant/particleProperties", "Y", "1e8 [Pa]");
     c.replace("constant/interactionProperties", "restitution \\{[^}]*\\}", "gammaN 5e-5 [s];");
     c.set("system/controlDict", "deltaT", "1e-6");

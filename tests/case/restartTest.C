@@ -6,7 +6,7 @@
 // is sensitive to a lost history). In the long variants (~2900 steps to t1) the neighbour
 // list is rebuilt and the particles are re-sorted (every 150 steps) between t1 and t2, at
 // steps that are not multiples of the interval counted from the restart.
-#include "caseTestHelpers.H"
+#include "tutorialCase.H"
 #include "contactHistory.H"
 
 #include <gtest/gtest.h>
@@ -39,8 +39,8 @@ class BitwiseRestart : public ::testing::TestWithParam<RestartParam>
 void makeCase(const TutorialCase& c, const RestartParam& p, double endTime, double t1)
 {
     PileSpec spec;
-    const vector hi = writePile(c.dir(), spec, p.format);
-    c.write("constant/geometry", geometryText(hi));
+    const vector hi = writePile(c.path(), spec, p.format);
+    c.writeFile("constant/geometry", geometryText(hi));
     c.set("constant/g", "value", "(0 0 -1000)");
     c.set("system/controlDict", "endTime", num(endTime));
     c.set("system/controlDict", "writeInterval", num(t1));
@@ -114,8 +114,8 @@ TEST_P(BitwiseRestart, uninterruptedAndRestartedRunsWriteIdenticalFields)
 
     // A control: restart from t1 without its contact history (made before B restarts).
     TutorialCase c(std::string("restartC-") + p.name);
-    fs::remove_all(c.dir());
-    fs::copy(b.dir(), c.dir(), fs::copy_options::recursive);
+    fs::remove_all(c.path());
+    fs::copy(b.path(), c.path(), fs::copy_options::recursive);
     // (force and torque too: without them the directory is an initial state, which may lack a
     // history; a restart directory lacking only its history is refused)
     fs::remove(contactHistoryFile(c.path(name1), "particles"));

@@ -5,7 +5,7 @@
 // the run: small spheres (1/64 of the large mass) carry a large one, the stiffest and most
 // unequal contacts of the case. (initPack's dilute start would need milliseconds of falling
 // and bouncing before a pile forms.)
-#include "caseTestHelpers.H"
+#include "tutorialCase.H"
 
 #include <gtest/gtest.h>
 
@@ -22,8 +22,8 @@ TEST(SizeRatioQuarterPile, settlesWithoutNaNAndWithSmallOverlaps)
     PileSpec spec;
     spec.nx = spec.ny = spec.nz = 8;
     spec.largeBlock = 4;
-    const vector hi = writePile(c.dir(), spec);
-    c.write("constant/geometry", geometryText(hi));
+    const vector hi = writePile(c.path(), spec);
+    c.writeFile("constant/geometry", geometryText(hi));
     c.set("constant/g", "value", "(0 0 -1000)");
     const double endTime = 2e-4; // ~12500 steps
     c.set("system/controlDict", "endTime", num(endTime));

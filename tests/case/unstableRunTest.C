@@ -3,7 +3,7 @@
 // quantity, a safe deltaT) and leave on disk only good time directories, the last good one
 // kept.
 #include <fstream>
-#include "caseTestHelpers.H"
+#include "tutorialCase.H"
 
 #include <gtest/gtest.h>
 
@@ -24,8 +24,8 @@ TEST(UnstableRun, stopsWithDiagnosisAndKeepsOnlyGoodTimes)
     TutorialCase c("unstable");
     PileSpec spec;
     spec.speed = 0.14;
-    const vector hi = writePile(c.dir(), spec);
-    c.write("constant/geometry", geometryText(hi));
+    const vector hi = writePile(c.path(), spec);
+    c.writeFile("constant/geometry", geometryText(hi));
     c.set("constant/g", "value", "(0 0 -1000)");
     c.set("system/controlDict", "reportInterval", "100000; nThreads 1");
 
@@ -71,7 +71,7 @@ TEST(UnstableRun, stopsWithDiagnosisAndKeepsOnlyGoodTimes)
         EXPECT_LE(o.maxWallRatio, 0.05) << "time " << name;
     }
     // Nothing half-written left next to the time directories.
-    for (const auto& e : fs::directory_iterator(c.dir()))
+    for (const auto& e : fs::directory_iterator(c.path()))
     {
         const std::string n = e.path().filename().string();
         EXPECT_TRUE(n == "constant" || n == "system" || n == "VTK" || n == "case.foam" || n == "postProcessing"
@@ -79,8 +79,8 @@ TEST(UnstableRun, stopsWithDiagnosisAndKeepsOnlyGoodTimes)
             << "unexpected entry " << n;
     }
     // The function objects sampled only states that passed the stability check.
-    if (fs::exists(c.dir() / "postProcessing"))
-        for (const auto& f : fs::recursive_directory_iterator(c.dir() / "postProcessing"))
+    if (fs::exists(c.path() / "postProcessing"))
+        for (const auto& f : fs::recursive_directory_iterator(c.path() / "postProcessing"))
         {
             if (!f.is_regular_file()) continue;
             std::ifstream is(f.path());
@@ -103,8 +103,8 @@ TEST(UnstableRun, SafeDeltaTIsPositiveAfterABlowUp)
     TutorialCase c("unstableZero");
     PileSpec spec;
     spec.speed = 0.14;
-    const vector hi = writePile(c.dir(), spec);
-    c.write("constant/geometry", geometryText(hi));
+    const vector hi = writePile(c.path(), spec);
+    c.writeFile("constant/geometry", geometryText(hi));
     c.set("system/controlDict", "reportInterval", "100000; nThreads 1");
     c.set("system/controlDict", "deltaT", "5.41814e-07");
     c.set("system/controlDict", "timeStepCheck", "warn");

@@ -1,5 +1,5 @@
 // argList: options, values, arguments, usage and errors; runApplication's exit codes.
-#include "caseTestHelpers.H"
+#include "testCase.H"
 
 #include "application.H"
 #include "argList.H"
@@ -10,7 +10,7 @@
 #include <sstream>
 
 using namespace packFoam;
-using packFoam::test::TempCase;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 namespace
@@ -41,11 +41,12 @@ std::string errorOf(argList& a, const std::vector<std::string>& args)
 // absolute.
 TEST(ArgList, ParsesStandardAndRegisteredOptions)
 {
-    TempCase c;
+    TemporaryCase c("argList");
+    c.mkdir("system");
     argList a = initPackArgs();
-    a.parse({"-case", c.dir().string(), "-overwrite", "-time", "0:0.01", "-func", "rdf",
+    a.parse({"-case", c.path().string(), "-overwrite", "-time", "0:0.01", "-func", "rdf",
              "-dry-run", "-noFunctionObjects", "-latestTime", "-noZero"});
-    EXPECT_EQ(a.caseDir(), fs::absolute(c.dir()).lexically_normal());
+    EXPECT_EQ(a.caseDir(), fs::absolute(c.path()).lexically_normal());
     EXPECT_TRUE(a.found("overwrite"));
     EXPECT_EQ(a.get("time"), "0:0.01");
     EXPECT_EQ(a.get("func"), "rdf");

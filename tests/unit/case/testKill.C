@@ -1,6 +1,6 @@
 // kill -9 at random moments while time directories are written: no partial time
 // directory is ever visible, and a restart removes the hidden leftovers.
-#include "caseTestHelpers.H"
+#include "testCase.H"
 
 #include "TimeDirWriter.H"
 #include "timeNames.H"
@@ -12,11 +12,12 @@
 #include <csignal>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <sys/wait.h>
 #include <thread>
 
 using namespace packFoam;
-using packFoam::test::TempCase;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 namespace
@@ -67,7 +68,8 @@ int hiddenEntries(const fs::path& caseDir)
 // visible, and the next start-up (cleanStale) leaves no staging directory behind.
 TEST(KillTest, NoPartialTimeDirectorySurvivesKill9)
 {
-    TempCase c;
+    TemporaryCase c("kill");
+    c.mkdir("system");
     std::mt19937 rng(20261213);
     std::uniform_int_distribution<int> delayMs(5, 200);
     int roundsWithStaging = 0;
@@ -77,14 +79,14 @@ TEST(KillTest, NoPartialTimeDirectorySurvivesKill9)
     {
         const pid_t pid = ::fork();
         ASSERT_GE(pid, 0);
-        const fs::path helperLog = c.dir().string() + ".helper.log";
-        const fs::path ready = c.dir().string() + ".ready";
+        const fs::path helperLog = c.path().string() + ".helper.log";
+        const fs::path ready = c.path().string() + ".ready";
         if (pid == 0)
         {
             const int fd = ::open(helperLog.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
             if (fd >= 0) { ::dup2(fd, 1); ::dup2(fd, 2); ::close(fd); }
             const std::string size = std::to_string(fileSize), n = std::to_string(nFiles);
-            ::execl(TIMEDIR_KILL_HELPER, TIMEDIR_KILL_HELPER, c.dir().c_str(), n.c_str(), size.c_str(),
+            ::execl(TIMEDIR_KILL_HELPER, TIMEDIR_KILL_HELPER, c.path().c_str(), n.c_str(), size.c_str(),
                     ready.c_str(), static_cast<char*>(nullptr));
             ::_exit(127);
         }
@@ -100,24 +102,24 @@ TEST(KillTest, NoPartialTimeDirectorySurvivesKill9)
         ASSERT_EQ(::waitpid(pid, &status, 0), pid);
         ASSERT_TRUE(WIFSIGNALED(status)) << "helper exited by itself, status " << status;
 
-        expectComplete(c.dir(), round);
+        expectComplete(c.path(), round);
         history += " round " + std::to_string(round) + ": signal " + std::to_string(WTERMSIG(status))
-            + ", hidden " + std::to_string(hiddenEntries(c.dir())) + ", times "
-            + std::to_string(timeDirectories(c.dir()).size()) + ";";
-        if (hiddenEntries(c.dir()) > 0) ++roundsWithStaging;
-        if (!timeDirectories(c.dir()).empty()) ++roundsWithTimes;
+            + ", hidden " + std::to_string(hiddenEntries(c.path())) + ", times "
+            + std::to_string(timeDirectories(c.path()).size()) + ";";
+        if (hiddenEntries(c.path()) > 0) ++roundsWithStaging;
+        if (!timeDirectories(c.path()).empty()) ++roundsWithTimes;
 
         // Restart: stale staging directories of the dead writer are removed.
         testing::internal::CaptureStderr();
-        TimeDirWriter::cleanStale(c.dir());
+        TimeDirWriter::cleanStale(c.path());
         testing::internal::GetCapturedStderr();
-        EXPECT_EQ(hiddenEntries(c.dir()), 0) << "round " << round;
-        expectComplete(c.dir(), round);
+        EXPECT_EQ(hiddenEntries(c.path()), 0) << "round " << round;
+        expectComplete(c.path(), round);
     }
     // The kills did land mid-write, and directories were written.
-    std::ifstream logIs(c.dir().string() + ".helper.log");
+    std::ifstream logIs(c.path().string() + ".helper.log");
     const std::string helperOut((std::istreambuf_iterator<char>(logIs)), std::istreambuf_iterator<char>());
     EXPECT_GT(roundsWithStaging, 0) << history << "\nhelper output: " << helperOut;
-    fs::remove(c.dir().string() + ".helper.log");
+    fs::remove(c.path().string() + ".helper.log");
     EXPECT_GT(roundsWithTimes, 0);
 }

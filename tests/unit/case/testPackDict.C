@@ -1,5 +1,5 @@
 // packDict round trip: query, set, add, remove through the built executable.
-#include "caseTestHelpers.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <iterator>
 #include <sys/wait.h>
 
-using packFoam::test::TempCase;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 namespace
@@ -55,10 +55,10 @@ std::string slurp(const fs::path& p)
     return std::string((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
 }
 
-Result packDict(const TempCase& c, const std::string& args)
+Result packDict(const TemporaryCase& c, const std::string& args)
 {
-    const fs::path out = c.dir() / "out.txt", err = c.dir() / "err.txt";
-    const std::string cmd = "cd '" + c.dir().string() + "' && '" + PACKDICT_EXE + "' " + args + " > '"
+    const fs::path out = c.path() / "out.txt", err = c.path() / "err.txt";
+    const std::string cmd = "cd '" + c.path().string() + "' && '" + PACKDICT_EXE + "' " + args + " > '"
         + out.string() + "' 2> '" + err.string() + "'";
     const int rc = std::system(cmd.c_str());
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(out), slurp(err)};
@@ -69,8 +69,8 @@ Result packDict(const TempCase& c, const std::string& args)
 // lists keywords.
 TEST(PackDict, Queries)
 {
-    TempCase c;
-    c.write("system/controlDict", controlDictText);
+    TemporaryCase c("packDict");
+    c.writeFile("system/controlDict", controlDictText);
     EXPECT_EQ(packDict(c, "system/controlDict -entry endTime").out, "endTime 0.01;\n");
     EXPECT_EQ(packDict(c, "system/controlDict -entry endTime -value").out, "0.01\n");
     EXPECT_EQ(packDict(c, "system/controlDict -entry deltaT -value").out, "1e-9\n");
@@ -88,23 +88,23 @@ TEST(PackDict, Queries)
 // (creating sub-dictionaries) and -remove removes, and the results read back.
 TEST(PackDict, EditsRoundTrip)
 {
-    TempCase c;
-    c.write("system/controlDict", controlDictText);
+    TemporaryCase c("packDict");
+    c.writeFile("system/controlDict", controlDictText);
     ASSERT_EQ(packDict(c, "system/controlDict -entry endTime -set 0.02").status, 0);
     std::string expected = controlDictText;
     expected.replace(expected.find("0.01;"), 4, "0.02");
-    const std::string once = slurp(c.dir() / "system/controlDict");
+    const std::string once = slurp(c.path() / "system/controlDict");
     EXPECT_EQ(once, expected);
     EXPECT_EQ(packDict(c, "system/controlDict -entry endTime -value").out, "0.02\n");
     ASSERT_EQ(packDict(c, "system/controlDict -entry endTime -set 0.02").status, 0);
-    EXPECT_EQ(slurp(c.dir() / "system/controlDict"), once);
+    EXPECT_EQ(slurp(c.path() / "system/controlDict"), once);
     ASSERT_EQ(packDict(c, "system/controlDict -entry functions/rdf/nBins -set 200").status, 0);
     EXPECT_EQ(packDict(c, "system/controlDict -entry functions/rdf/nBins -value").out, "200\n");
-    EXPECT_NE(slurp(c.dir() / "system/controlDict").find("deltaT          $dt;"), std::string::npos);
+    EXPECT_NE(slurp(c.path() / "system/controlDict").find("deltaT          $dt;"), std::string::npos);
 
     const std::string header(controlDictText, std::string(controlDictText).find("application"));
     ASSERT_EQ(packDict(c, "system/controlDict -entry functions/g6/nBins -add 50").status, 0);
-    EXPECT_EQ(slurp(c.dir() / "system/controlDict").substr(0, header.size()), header);
+    EXPECT_EQ(slurp(c.path() / "system/controlDict").substr(0, header.size()), header);
     EXPECT_EQ(packDict(c, "system/controlDict -entry functions.g6.nBins -value").out, "50\n");
     ASSERT_EQ(packDict(c, "system/controlDict -entry gravity -add '(0 0 -9.81)'").status, 0);
     EXPECT_EQ(packDict(c, "system/controlDict -entry gravity -value").out, "(0 0 -9.81)\n");
@@ -114,7 +114,7 @@ TEST(PackDict, EditsRoundTrip)
     EXPECT_EQ(packDict(c, "system/controlDict -entry application").status, 1);
     EXPECT_EQ(packDict(c, "system/controlDict -entry endTime -value").out, "0.02\n");
     // No staging file is left next to it.
-    for (const auto& e : fs::directory_iterator(c.dir() / "system"))
+    for (const auto& e : fs::directory_iterator(c.path() / "system"))
         EXPECT_EQ(e.path().filename(), "controlDict");
 }
 
@@ -124,20 +124,20 @@ TEST(PackDict, EditsRoundTrip)
 // (Before, the whole file was rewritten with the macros expanded: small kept the old Y.)
 TEST(PackDict, MacroCopiesFollowTheEdit)
 {
-    TempCase c;
-    c.write("system/controlDict", controlDictText);
+    TemporaryCase c("packDict");
+    c.writeFile("system/controlDict", controlDictText);
     const Result r = packDict(c, "system/controlDict -entry dt -set 2e-9");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.err.find("through a $macro follow the edit"), std::string::npos) << r.err;
     EXPECT_EQ(packDict(c, "system/controlDict -entry deltaT -value").out, "2e-9\n");
-    EXPECT_NE(slurp(c.dir() / "system/controlDict").find("deltaT          $dt;"), std::string::npos);
-    EXPECT_NE(slurp(c.dir() / "system/controlDict").find("// s, a comment that stays"), std::string::npos);
+    EXPECT_NE(slurp(c.path() / "system/controlDict").find("deltaT          $dt;"), std::string::npos);
+    EXPECT_NE(slurp(c.path() / "system/controlDict").find("// s, a comment that stays"), std::string::npos);
 
-    c.write("constant/particleProperties", "species\n{\n    large\n    {\n        Y 1e6 [Pa];\n        nu 0.3;\n    }\n"
+    c.writeFile("constant/particleProperties", "species\n{\n    large\n    {\n        Y 1e6 [Pa];\n        nu 0.3;\n    }\n"
                                            "    small\n    {\n        $large;\n    }\n}\n");
     ASSERT_EQ(packDict(c, "constant/particleProperties -entry species/large/Y -set '1e8 [Pa]'").status, 0);
     EXPECT_EQ(packDict(c, "constant/particleProperties -entry species/small/Y -value").out, "1e8 [Pa]\n");
-    EXPECT_NE(slurp(c.dir() / "constant/particleProperties").find("$large;"), std::string::npos);
+    EXPECT_NE(slurp(c.path() / "constant/particleProperties").find("$large;"), std::string::npos);
     // Editing the copy itself (small/Y does not sit on a line of its own) rewrites the file
     // expanded, and only small changes.
     ASSERT_EQ(packDict(c, "constant/particleProperties -entry species/small/Y -set '1e7 [Pa]'").status, 0);
@@ -148,9 +148,9 @@ TEST(PackDict, MacroCopiesFollowTheEdit)
 // Fact: errors exit non-zero with a message and leave the file untouched.
 TEST(PackDict, ErrorsExitNonZero)
 {
-    TempCase c;
-    c.write("system/controlDict", controlDictText);
-    const std::string before = slurp(c.dir() / "system/controlDict");
+    TemporaryCase c("packDict");
+    c.writeFile("system/controlDict", controlDictText);
+    const std::string before = slurp(c.path() / "system/controlDict");
     Result r = packDict(c, "system/controlDict -entry endTim -set 3");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("did you mean 'endTime'"), std::string::npos) << r.err;
@@ -164,6 +164,6 @@ TEST(PackDict, ErrorsExitNonZero)
     EXPECT_NE(r.status, 0);
     r = packDict(c, "system/controlDict -bogus");
     EXPECT_EQ(r.status, 1);
-    EXPECT_EQ(slurp(c.dir() / "system/controlDict"), before);
+    EXPECT_EQ(slurp(c.path() / "system/controlDict"), before);
     EXPECT_EQ(packDict(c, "-help").status, 0);
 }

@@ -1,5 +1,5 @@
 // Time: controlDict reading, write control, purgeWrite, start time, dry run, staging.
-#include "caseTestHelpers.H"
+#include "testCase.H"
 
 #include "Time.H"
 #include "error.H"
@@ -12,7 +12,7 @@
 #include <sys/wait.h>
 
 using namespace packFoam;
-using packFoam::test::TempCase;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 namespace
@@ -72,14 +72,23 @@ struct QuietInfo
     ~QuietInfo() { setInfoQuiet(false); }
 };
 
+// A case with system/, and system/controlDict when the text is given.
+TemporaryCase timeCase(const std::string& controlDictText = "")
+{
+    TemporaryCase c("time");
+    c.mkdir("system");
+    if (!controlDictText.empty()) c.writeFile("system/controlDict", controlDictText);
+    return c;
+}
+
 } // namespace
 
 // Fact: every controlDict key is read with its default when absent.
 TEST(Time, ReadsControlDictWithDefaults)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\n"));
-    Time t(c.dir(), quietOptions());
+    TemporaryCase c = timeCase(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\n"));
+    Time t(c.path(), quietOptions());
     EXPECT_EQ(t.startFrom(), Time::StartFrom::latestTime);
     EXPECT_EQ(t.startTime(), 0);
     EXPECT_DOUBLE_EQ(t.endTime(), 0.01);
@@ -97,9 +106,9 @@ TEST(Time, ReadsControlDictWithDefaults)
 TEST(Time, TimesAcceptUnits)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 2 [ms];\ndeltaT 5 [ns];\nwriteControl runTime;\n"
+    TemporaryCase c = timeCase(controlDict("endTime 2 [ms];\ndeltaT 5 [ns];\nwriteControl runTime;\n"
                            "writeInterval 0.5 [ms];\nwriteFormat binary;\n"));
-    Time t(c.dir(), quietOptions());
+    Time t(c.path(), quietOptions());
     EXPECT_NEAR(t.endTime(), 2e-3, 1e-18);
     EXPECT_NEAR(t.deltaT(), 5e-9, 1e-22);
     EXPECT_NEAR(t.writeInterval(), 5e-4, 1e-18);
@@ -111,15 +120,15 @@ TEST(Time, BadWordListsChoicesWithLine)
 {
     QuietInfo q;
     // header is 7 lines; writeControl is on line 11.
-    TempCase c(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\nwriteControl timestep;\n"));
-    const std::string msg = fatalText([&] { Time t(c.dir(), quietOptions()); });
+    TemporaryCase c = timeCase(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\nwriteControl timestep;\n"));
+    const std::string msg = fatalText([&] { Time t(c.path(), quietOptions()); });
     EXPECT_NE(msg.find("@line=11"), std::string::npos) << msg;
     EXPECT_NE(msg.find("writeControl"), std::string::npos) << msg;
     for (const char* choice : {"timeStep", "runTime", "adjustableRunTime", "clockTime"})
         EXPECT_NE(msg.find(choice), std::string::npos) << msg;
 
-    TempCase d(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\nstartFrom last;\n"));
-    const std::string m2 = fatalText([&] { Time t(d.dir(), quietOptions()); });
+    TemporaryCase d = timeCase(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\nstartFrom last;\n"));
+    const std::string m2 = fatalText([&] { Time t(d.path(), quietOptions()); });
     EXPECT_NE(m2.find("@line=11"), std::string::npos) << m2;
     EXPECT_NE(m2.find("latestTime"), std::string::npos) << m2;
 }
@@ -128,14 +137,14 @@ TEST(Time, BadWordListsChoicesWithLine)
 TEST(Time, InvalidControlsAreErrors)
 {
     QuietInfo q;
-    TempCase a(controlDict("deltaT 1e-5;\nwriteInterval 10;\n"));
-    EXPECT_NE(fatalText([&] { Time t(a.dir(), quietOptions()); }).find("endTime"), std::string::npos);
-    TempCase b(controlDict("endTime 1;\ndeltaT 0;\nwriteInterval 10;\n"));
-    EXPECT_NE(fatalText([&] { Time t(b.dir(), quietOptions()); }).find("deltaT"), std::string::npos);
-    TempCase d(controlDict("endTime 1;\ndeltaT 0.1;\nwriteInterval 2.5;\n"));
-    EXPECT_NE(fatalText([&] { Time t(d.dir(), quietOptions()); }).find("whole number"), std::string::npos);
-    TempCase e;
-    EXPECT_NE(fatalText([&] { Time t(e.dir(), quietOptions()); }).find("controlDict"), std::string::npos);
+    TemporaryCase a = timeCase(controlDict("deltaT 1e-5;\nwriteInterval 10;\n"));
+    EXPECT_NE(fatalText([&] { Time t(a.path(), quietOptions()); }).find("endTime"), std::string::npos);
+    TemporaryCase b = timeCase(controlDict("endTime 1;\ndeltaT 0;\nwriteInterval 10;\n"));
+    EXPECT_NE(fatalText([&] { Time t(b.path(), quietOptions()); }).find("deltaT"), std::string::npos);
+    TemporaryCase d = timeCase(controlDict("endTime 1;\ndeltaT 0.1;\nwriteInterval 2.5;\n"));
+    EXPECT_NE(fatalText([&] { Time t(d.path(), quietOptions()); }).find("whole number"), std::string::npos);
+    TemporaryCase e = timeCase();
+    EXPECT_NE(fatalText([&] { Time t(e.path(), quietOptions()); }).find("controlDict"), std::string::npos);
 }
 
 // Fact: keys other code reads (application, functions, timeStepCheck) cause no unread
@@ -143,11 +152,11 @@ TEST(Time, InvalidControlsAreErrors)
 TEST(Time, UnreadWarningsOnlyForTypos)
 {
     QuietInfo q;
-    TempCase c(controlDict("application packFoam;\nendTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\n"
+    TemporaryCase c = timeCase(controlDict("application packFoam;\nendTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\n"
                            "timeStepCheck yes;\nfunctions\n{\n    rdf { type rdf; nBins 10; }\n}\n"));
     const int before = warningCount();
     {
-        Time t(c.dir(), quietOptions());
+        Time t(c.path(), quietOptions());
         EXPECT_EQ(warningCount(), before);
         // The function objects' own entries are still unread for their owner's check.
         const Dictionary& rdf = t.controlDict().subDict("functions").subDict("rdf");
@@ -158,18 +167,18 @@ TEST(Time, UnreadWarningsOnlyForTypos)
     }
     const int afterOwnCheck = warningCount();
 
-    TempCase d(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\npurgeWrte 2;\n"));
+    TemporaryCase d = timeCase(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\npurgeWrte 2;\n"));
     testing::internal::CaptureStderr();
-    { Time t(d.dir(), quietOptions()); }
+    { Time t(d.path(), quietOptions()); }
     const std::string err = testing::internal::GetCapturedStderr();
     EXPECT_EQ(warningCount(), afterOwnCheck + 1);
     EXPECT_NE(err.find("purgeWrte"), std::string::npos) << err;
     EXPECT_NE(err.find("purgeWrite"), std::string::npos) << err; // the suggestion
 
-    TempCase e(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\nmySolverKey 2;\n"));
+    TemporaryCase e = timeCase(controlDict("endTime 0.01;\ndeltaT 1e-5;\nwriteInterval 10;\nmySolverKey 2;\n"));
     TimeOptions o = quietOptions();
     o.keysReadElsewhere = {"mySolverKey"};
-    { Time t(e.dir(), o); }
+    { Time t(e.path(), o); }
     EXPECT_EQ(warningCount(), afterOwnCheck + 1);
 }
 
@@ -177,8 +186,8 @@ TEST(Time, UnreadWarningsOnlyForTypos)
 TEST(Time, WriteControlTimeStep)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 1;\ndeltaT 0.1;\nwriteControl timeStep;\nwriteInterval 3;\n"));
-    Time t(c.dir(), quietOptions());
+    TemporaryCase c = timeCase(controlDict("endTime 1;\ndeltaT 0.1;\nwriteControl timeStep;\nwriteInterval 3;\n"));
+    Time t(c.path(), quietOptions());
     EXPECT_EQ(writeTimes(t), (std::vector<std::string>{"0.3", "0.6", "0.9", "1"}));
     EXPECT_EQ(t.timeIndex(), 10);
 }
@@ -188,8 +197,8 @@ TEST(Time, WriteControlTimeStep)
 TEST(Time, WriteControlRunTime)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 3;\ndeltaT 0.3;\nwriteControl runTime;\nwriteInterval 1;\n"));
-    Time t(c.dir(), quietOptions());
+    TemporaryCase c = timeCase(controlDict("endTime 3;\ndeltaT 0.3;\nwriteControl runTime;\nwriteInterval 1;\n"));
+    Time t(c.path(), quietOptions());
     std::vector<std::string> w;
     while (t.loop())
     {
@@ -204,8 +213,8 @@ TEST(Time, WriteControlRunTime)
 TEST(Time, WriteControlAdjustableRunTime)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 2.5;\ndeltaT 0.3;\nwriteControl adjustableRunTime;\nwriteInterval 1;\n"));
-    Time t(c.dir(), quietOptions());
+    TemporaryCase c = timeCase(controlDict("endTime 2.5;\ndeltaT 0.3;\nwriteControl adjustableRunTime;\nwriteInterval 1;\n"));
+    Time t(c.path(), quietOptions());
     std::vector<scalar> w;
     while (t.loop())
     {
@@ -222,8 +231,8 @@ TEST(Time, WriteControlAdjustableRunTime)
 TEST(Time, WriteControlClockTime)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 1;\ndeltaT 0.1;\nwriteControl clockTime;\nwriteInterval 1;\n"));
-    Time t(c.dir(), quietOptions());
+    TemporaryCase c = timeCase(controlDict("endTime 1;\ndeltaT 0.1;\nwriteControl clockTime;\nwriteInterval 1;\n"));
+    Time t(c.path(), quietOptions());
     double fakeClock = 0;
     t.setClock([&] { return fakeClock; });
     std::vector<label> steps;
@@ -240,8 +249,8 @@ TEST(Time, WriteControlClockTime)
 TEST(Time, DeltaTAuto)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 1e-6;\ndeltaT auto;\nwriteControl runTime;\nwriteInterval 5e-7;\n"));
-    Time t(c.dir(), quietOptions());
+    TemporaryCase c = timeCase(controlDict("endTime 1e-6;\ndeltaT auto;\nwriteControl runTime;\nwriteInterval 5e-7;\n"));
+    Time t(c.path(), quietOptions());
     EXPECT_TRUE(t.deltaTIsAuto());
     EXPECT_THROW(++t, FatalError);
     EXPECT_THROW(t.setDeltaT(-1), FatalError);
@@ -254,9 +263,9 @@ TEST(Time, DeltaTAuto)
 TEST(Time, UniqueNamesAtNanosecondSteps)
 {
     QuietInfo q;
-    TempCase c(controlDict("startFrom startTime;\nstartTime 1e-3;\nendTime 1.00002e-3;\ndeltaT 1e-9;\n"
+    TemporaryCase c = timeCase(controlDict("startFrom startTime;\nstartTime 1e-3;\nendTime 1.00002e-3;\ndeltaT 1e-9;\n"
                            "writeControl timeStep;\nwriteInterval 1;\n"));
-    Time t(c.dir(), quietOptions());
+    Time t(c.path(), quietOptions());
     std::set<std::string> seen;
     while (t.loop()) EXPECT_TRUE(seen.insert(t.timeName()).second) << t.timeName();
     EXPECT_EQ(seen.size(), 20u);
@@ -269,16 +278,16 @@ TEST(Time, UniqueNamesAtNanosecondSteps)
 TEST(Time, PurgeWriteKeepsLastN)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 1;\ndeltaT 0.1;\nwriteControl timeStep;\nwriteInterval 2;\npurgeWrite 2;\n"));
+    TemporaryCase c = timeCase(controlDict("endTime 1;\ndeltaT 0.1;\nwriteControl timeStep;\nwriteInterval 2;\npurgeWrite 2;\n"));
     c.mkdir("0");
-    Time t(c.dir(), quietOptions());
+    Time t(c.path(), quietOptions());
     writeTimes(t, true);
     std::vector<std::string> left;
-    for (const auto& d : timeDirectories(c.dir())) left.push_back(d.name);
+    for (const auto& d : timeDirectories(c.path())) left.push_back(d.name);
     EXPECT_EQ(left, (std::vector<std::string>{"0", "0.8", "1"}));
     EXPECT_EQ(std::vector<std::string>(t.writtenTimes().begin(), t.writtenTimes().end()),
               (std::vector<std::string>{"0.8", "1"}));
-    for (const auto& e : fs::directory_iterator(c.dir()))
+    for (const auto& e : fs::directory_iterator(c.path()))
         EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
 }
 
@@ -287,22 +296,22 @@ TEST(Time, PurgeWriteKeepsLastN)
 TEST(Time, StartFrom)
 {
     QuietInfo q;
-    TempCase c(controlDict("startFrom latestTime;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
+    TemporaryCase c = timeCase(controlDict("startFrom latestTime;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
     for (const char* d : {"0", "0.2", "0.5"}) c.mkdir(d);
     {
-        Time t(c.dir(), quietOptions());
+        Time t(c.path(), quietOptions());
         EXPECT_EQ(t.startTimeName(), "0.5");
         EXPECT_DOUBLE_EQ(t.value(), 0.5);
     }
-    c.writeControlDict(controlDict("startFrom firstTime;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
-    { Time t(c.dir(), quietOptions()); EXPECT_EQ(t.startTimeName(), "0"); }
-    c.writeControlDict(controlDict("startFrom startTime;\nstartTime 0.2;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
-    { Time t(c.dir(), quietOptions()); EXPECT_EQ(t.startTimeName(), "0.2"); }
+    c.writeFile("system/controlDict", controlDict("startFrom firstTime;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
+    { Time t(c.path(), quietOptions()); EXPECT_EQ(t.startTimeName(), "0"); }
+    c.writeFile("system/controlDict", controlDict("startFrom startTime;\nstartTime 0.2;\nendTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
+    { Time t(c.path(), quietOptions()); EXPECT_EQ(t.startTimeName(), "0.2"); }
 
-    c.writeControlDict(controlDict("endTime 0.3;\ndeltaT 0.1;\nwriteInterval 1;\n"));
-    c.write("0.5/uniform/time", "index 42;\n");
-    c.writeControlDict(controlDict("endTime 0.8;\ndeltaT 0.1;\nwriteInterval 1;\n"));
-    Time t(c.dir(), quietOptions());
+    c.writeFile("system/controlDict", controlDict("endTime 0.3;\ndeltaT 0.1;\nwriteInterval 1;\n"));
+    c.writeFile("0.5/uniform/time", "index 42;\n");
+    c.writeFile("system/controlDict", controlDict("endTime 0.8;\ndeltaT 0.1;\nwriteInterval 1;\n"));
+    Time t(c.path(), quietOptions());
     EXPECT_EQ(t.timeIndex(), 42);
     ++t;
     EXPECT_EQ(t.timeName(), "0.6");
@@ -314,13 +323,13 @@ TEST(Time, StartFrom)
 TEST(Time, DryRunWritesNothing)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 1;\ndeltaT 0.25;\nwriteControl timeStep;\nwriteInterval 1;\npurgeWrite 1;\n"));
+    TemporaryCase c = timeCase(controlDict("endTime 1;\ndeltaT 0.25;\nwriteControl timeStep;\nwriteInterval 1;\npurgeWrite 1;\n"));
     c.mkdir("0");
     c.mkdir(".0.5.writing-999999999");
     const auto before = c.tree();
     TimeOptions o = quietOptions();
     o.dryRun = true;
-    Time t(c.dir(), o);
+    Time t(c.path(), o);
     int written = 0;
     while (t.loop())
     {
@@ -339,7 +348,7 @@ TEST(Time, DryRunWritesNothing)
 TEST(Time, StartupRemovesStaleStagingDirs)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
+    TemporaryCase c = timeCase(controlDict("endTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
     // A pid that is certainly dead: a child we waited for.
     const pid_t dead = ::fork();
     if (dead == 0) ::_exit(0);
@@ -350,10 +359,10 @@ TEST(Time, StartupRemovesStaleStagingDirs)
     c.mkdir(liveName);
     const int before = warningCount();
     testing::internal::CaptureStderr();
-    { Time t(c.dir(), quietOptions()); }
+    { Time t(c.path(), quietOptions()); }
     testing::internal::GetCapturedStderr();
-    EXPECT_FALSE(fs::exists(c.dir() / staleName));
-    EXPECT_TRUE(fs::exists(c.dir() / liveName));
+    EXPECT_FALSE(fs::exists(c.path() / staleName));
+    EXPECT_TRUE(fs::exists(c.path() / liveName));
     EXPECT_EQ(warningCount(), before + 1);
 }
 
@@ -361,58 +370,58 @@ TEST(Time, StartupRemovesStaleStagingDirs)
 // whole; without overwrite an existing directory is an error before anything is written.
 TEST(TimeDirWriter, CommitReplaceAndAbandon)
 {
-    TempCase c;
+    TemporaryCase c = timeCase();
     {
-        TimeDirWriter w(c.dir(), "0.1");
+        TimeDirWriter w(c.path(), "0.1");
         std::ofstream(w.path() / "a") << "1";
         EXPECT_TRUE(fs::exists(w.path() / "a"));
-        EXPECT_TRUE(timeDirectories(c.dir()).empty()); // staging is not a time directory
+        EXPECT_TRUE(timeDirectories(c.path()).empty()); // staging is not a time directory
     }
     EXPECT_EQ(c.tree(), (std::set<std::string>{"system"}));
 
     {
-        TimeDirWriter w(c.dir(), "0.1");
+        TimeDirWriter w(c.path(), "0.1");
         std::ofstream(w.path() / "old") << "1";
         w.commit();
     }
     {
-        TimeDirWriter w(c.dir(), "0.1");
+        TimeDirWriter w(c.path(), "0.1");
         std::ofstream(w.path() / "new") << "2";
         w.commit();
     }
     EXPECT_EQ(c.tree(), (std::set<std::string>{"system", "0.1", "0.1/new"}));
-    EXPECT_THROW(TimeDirWriter(c.dir(), "0.1", false), FatalError);
-    EXPECT_TRUE(fs::exists(c.dir() / "0.1/new"));
+    EXPECT_THROW(TimeDirWriter(c.path(), "0.1", false), FatalError);
+    EXPECT_TRUE(fs::exists(c.path() / "0.1/new"));
 }
 
 // Fact: a directory moved aside by a run killed between its two renames is restored at
 // start-up when its replacement never arrived.
 TEST(TimeDirWriter, RestoresMovedAsideDirectory)
 {
-    TempCase c;
+    TemporaryCase c = timeCase();
     const pid_t dead = ::fork();
     if (dead == 0) ::_exit(0);
     ::waitpid(dead, nullptr, 0);
-    c.write(".0.2.old-" + std::to_string(dead) + "/positions", "complete\n");
+    c.writeFile(".0.2.old-" + std::to_string(dead) + "/positions", "complete\n");
     testing::internal::CaptureStderr();
-    EXPECT_EQ(TimeDirWriter::cleanStale(c.dir()), 1);
+    EXPECT_EQ(TimeDirWriter::cleanStale(c.path()), 1);
     testing::internal::GetCapturedStderr();
-    EXPECT_TRUE(fs::exists(c.dir() / "0.2/positions"));
+    EXPECT_TRUE(fs::exists(c.path() / "0.2/positions"));
 }
 
 // Fact: setTime moves the clock (initPack writes time 0 of a case that has later times).
 TEST(Time, SetTime)
 {
     QuietInfo q;
-    TempCase c(controlDict("endTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
+    TemporaryCase c = timeCase(controlDict("endTime 1;\ndeltaT 0.1;\nwriteInterval 1;\n"));
     c.mkdir("0.5");
-    Time t(c.dir(), quietOptions());
+    Time t(c.path(), quietOptions());
     EXPECT_EQ(t.timeName(), "0.5");
     t.setTime(0, 0);
     EXPECT_EQ(t.timeName(), "0");
     t.writeTimeDir([](const fs::path& d) { std::ofstream(d / "positions") << "p\n"; }, false);
-    EXPECT_TRUE(fs::exists(c.dir() / "0" / "positions"));
-    EXPECT_TRUE(fs::exists(c.dir() / "0" / "uniform" / "time"));
+    EXPECT_TRUE(fs::exists(c.path() / "0" / "positions"));
+    EXPECT_TRUE(fs::exists(c.path() / "0" / "uniform" / "time"));
     EXPECT_THROW(t.writeTimeDir(nullptr, false), FatalError); // no -overwrite: refuses
     ++t;
     EXPECT_EQ(t.timeName(), "0.1");

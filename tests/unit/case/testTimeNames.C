@@ -1,5 +1,5 @@
 // Time names, time-directory listing and -time selection.
-#include "caseTestHelpers.H"
+#include "testCase.H"
 
 #include "argList.H"
 #include "error.H"
@@ -10,7 +10,7 @@
 #include <set>
 
 using namespace packFoam;
-using packFoam::test::TempCase;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 namespace
@@ -74,12 +74,13 @@ TEST(TimeName, UniqueAtNanosecondSteps)
 // files are not.
 TEST(TimeDirectories, ListsAndSortsNumerically)
 {
-    TempCase c;
+    TemporaryCase c("timeNames");
+    c.mkdir("system");
     for (const char* d : {"0", "0.5", "1e-05", "10", "2", "constant", "0.orig", ".0.1.writing-12",
                           ".hidden", "abc", "1.5e"})
         c.mkdir(d);
-    c.write("3", "a file, not a directory");
-    const auto t = timeDirectories(c.dir());
+    c.writeFile("3", "a file, not a directory");
+    const auto t = timeDirectories(c.path());
     EXPECT_EQ(names(t), (std::vector<std::string>{"0", "1e-05", "0.5", "2", "10"}));
     EXPECT_DOUBLE_EQ(t[1].value, 1e-5);
 }
@@ -142,11 +143,12 @@ TEST_F(TimeSelection, MalformedRangesAreErrors)
 // Fact: selectTimes(args) applies -time/-latestTime/-noZero to the case given by -case.
 TEST(TimeSelectionArgs, FromCommandLine)
 {
-    TempCase c;
+    TemporaryCase c("timeNames");
+    c.mkdir("system");
     for (const char* d : {"0", "0.5", "1"}) c.mkdir(d);
     argList args("tool");
-    args.parse({"-case", c.dir().string(), "-time", "0.5:", "-noZero"});
+    args.parse({"-case", c.path().string(), "-time", "0.5:", "-noZero"});
     EXPECT_EQ(names(selectTimes(args)), (std::vector<std::string>{"0.5", "1"}));
-    args.parse({"-case", c.dir().string(), "-latestTime"});
+    args.parse({"-case", c.path().string(), "-latestTime"});
     EXPECT_EQ(names(selectTimes(args)), (std::vector<std::string>{"1"}));
 }

@@ -1,7 +1,8 @@
 // Each kind of malformed input: the error names the right line (counted by hand in the
 // source text below) and says what was expected. The first group is what foamDictionary
 // also rejects; the second what it lets through and packFoam refuses (doc/dictionary.md).
-#include "testHelpers.H"
+#include "dictionary.H"
+#include "testCase.H"
 
 using namespace packFoam;
 using packFoam::test::contains;

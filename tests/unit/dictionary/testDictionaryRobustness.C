@@ -1,7 +1,8 @@
 // Hostile or broken input: numbers a double cannot hold, huge dictionaries, recursive
 // #include, files that are no dictionary at all. Each refusal is a FatalIOError naming the
 // file, the line and the keyword, and quoting no more of the file than the offending token.
-#include "testHelpers.H"
+#include "dictionary.H"
+#include "testCase.H"
 #include "messageStream.H"
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 using namespace packFoam;
+using packFoam::test::TemporaryCase;
 using packFoam::test::contains;
 using packFoam::test::expectIOError;
 
@@ -24,13 +26,6 @@ FatalIOError parseError(const std::string& text)
     return expectIOError([&] { Dictionary::parse(text, "constant/geometry"); });
 }
 
-fs::path freshDir(const std::string& name)
-{
-    const fs::path d = fs::temp_directory_path() / ("packFoamDictRobust_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
 
 void writeText(const fs::path& p, const std::string& text)
 {
@@ -176,7 +171,8 @@ TEST(DictionaryRobustness, DeepNestingIsRefused)
 
 TEST(DictionaryRobustness, RecursiveIncludeIsOneErrorNamingTheChain)
 {
-    const fs::path d = freshDir("cycle");
+    const TemporaryCase dCase("cycle");
+    const fs::path d = dCase.path();
     writeText(d / "a", "x 1;\n#include \"b\"\n");
     writeText(d / "b", "y 2;\n\n#include \"a\"\n");
     const int warningsBefore = warningCount();
@@ -198,14 +194,14 @@ TEST(DictionaryRobustness, RecursiveIncludeIsOneErrorNamingTheChain)
     writeText(d / "inc", "w 1;\n");
     writeText(d / "twice", "#inputMode merge\n#include \"inc\"\n#include \"inc\"\n");
     EXPECT_EQ(Dictionary::readFile(d / "twice").get<label>("w"), 1);
-    fs::remove_all(d);
 }
 
 TEST(DictionaryRobustness, IncludedNonDictionaryIsNotEchoed)
 {
     // A password-like file reached through an absolute #include: the error names the file and
     // the line, and quotes none of its lines.
-    const fs::path d = freshDir("secret");
+    const TemporaryCase dCase("secret");
+    const fs::path d = dCase.path();
     const std::string secret1 = "root:$y$j9T$S3cr3tSaltValue$HashHashHashHashHashHash:19000:0:99999:7:::";
     const std::string secret2 = "daemon:*:19000:0:99999:7:::";
     const std::string secret3 = "alice:$6$AnotherSecretSalt$MoreHash:19000:0:99999:7:::";
@@ -222,13 +218,14 @@ TEST(DictionaryRobustness, IncludedNonDictionaryIsNotEchoed)
     const auto e2 = parseError("a 1;\n#" + std::string(300, 'x') + "\n");
     EXPECT_TRUE(contains(e2.what(), "unknown directive #xxx")) << e2.what();
     EXPECT_FALSE(contains(e2.what(), std::string(41, 'x'))) << e2.what();
-    fs::remove_all(d);
 }
 
 TEST(DictionaryRobustness, IncludeCaseOnlySwitch)
 {
-    const fs::path d = freshDir("caseOnly");
-    const fs::path outside = freshDir("caseOnlyOutside");
+    const TemporaryCase dCase("caseOnly");
+    const fs::path d = dCase.path();
+    const TemporaryCase outsideCase("caseOnlyOutside");
+    const fs::path outside = outsideCase.path();
     writeText(outside / "extra", "b 2;\n");
     fs::create_directories(d / "system");
     writeText(d / "system/inc", "a 1;\n");
@@ -243,8 +240,6 @@ TEST(DictionaryRobustness, IncludeCaseOnlySwitch)
     EXPECT_EQ(e.line(), 2);
     EXPECT_EQ(e.file(), "system/controlDict");
     EXPECT_TRUE(contains(e.what(), "outside the case")) << e.what();
-    fs::remove_all(d);
-    fs::remove_all(outside);
 }
 
 TEST(DictionaryRobustness, KeywordPatternsMatchInLinearTime)

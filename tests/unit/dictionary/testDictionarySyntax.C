@@ -1,13 +1,15 @@
 // Every syntax element of the OpenFOAM dictionary format that packFoam accepts, checked
 // against the value OpenFOAM's own reading rules give (OpenFOAM v1912 dictionary
 // semantics: later duplicate wins, sub-dictionaries merge, $ looks upward).
-#include "testHelpers.H"
+#include "dictionary.H"
+#include "testCase.H"
 #include "messageStream.H"
 
 #include <filesystem>
 #include <fstream>
 
 using namespace packFoam;
+using packFoam::test::TemporaryCase;
 using packFoam::test::contains;
 
 TEST(DictionarySyntax, PrimitiveTypes)
@@ -138,36 +140,29 @@ TEST(DictionarySyntax, UndefinedVariableIsAnError)
 
 namespace
 {
-std::filesystem::path tempDir(const std::string& name)
-{
-    const auto p = std::filesystem::temp_directory_path() / ("packFoamTest_" + name + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(p);
-    std::filesystem::create_directories(p);
-    return p;
-}
 void writeText(const std::filesystem::path& p, const std::string& s) { std::ofstream(p) << s; }
 } // namespace
 
 TEST(DictionarySyntax, IncludeRelativeToIncludingFile)
 {
-    const auto dir = tempDir("include");
+    const TemporaryCase dirCase("include");
+    const std::filesystem::path dir = dirCase.path();
     std::filesystem::create_directories(dir / "system");
     writeText(dir / "system" / "common", "Y 1e8;\nnu 0.3;\n");
     writeText(dir / "system" / "main", "#include \"common\"\nnu 0.25;\n#includeIfPresent \"absent\"\n");
     const Dictionary d = Dictionary::readFile(dir / "system" / "main");
     EXPECT_DOUBLE_EQ(d.get<double>("Y"), 1e8);
     EXPECT_DOUBLE_EQ(d.get<double>("nu"), 0.25); // later entry overrides the included one
-    std::filesystem::remove_all(dir);
 }
 
 TEST(DictionarySyntax, MissingIncludeIsAnError)
 {
-    const auto dir = tempDir("includeMissing");
+    const TemporaryCase dirCase("includeMissing");
+    const std::filesystem::path dir = dirCase.path();
     writeText(dir / "main", "a 1;\n\n#include \"nothere\"\n");
     const auto e = test::expectIOError([&] { Dictionary::readFile(dir / "main"); });
     EXPECT_EQ(e.line(), 3);
     EXPECT_TRUE(contains(e.what(), "nothere"));
-    std::filesystem::remove_all(dir);
 }
 
 TEST(DictionarySyntax, IncludeEtcFindsCaseDicts)

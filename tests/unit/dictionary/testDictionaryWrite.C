@@ -1,6 +1,7 @@
 // Writing: the layout OpenFOAM writes (keyword padded to column 16, 4-space indent,
 // braces on their own lines) and a byte-stable round trip: write(read(write(d))) == write(d).
-#include "testHelpers.H"
+#include "dictionary.H"
+#include "testCase.H"
 #include "fileOps.H"
 
 #include <filesystem>
@@ -48,8 +49,9 @@ TEST(DictionaryWrite, RoundTripIsByteStable)
 
 TEST(DictionaryWrite, FileRoundTripWithHeaderIsByteStable)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("pfWrite" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir / "system");
+    const packFoam::test::TemporaryCase c("dictWrite");
+    const std::filesystem::path dir = c.path();
+    c.mkdir("system");
     Dictionary d;
     d.set("application", "packFoam");
     d.set("deltaT", "auto");
@@ -69,7 +71,6 @@ TEST(DictionaryWrite, FileRoundTripWithHeaderIsByteStable)
     int n = 0;
     for (auto& p : std::filesystem::directory_iterator(dir / "system")) { (void)p; ++n; }
     EXPECT_EQ(n, 1);
-    std::filesystem::remove_all(dir);
 }
 
 TEST(DictionaryWrite, DoublesRoundTripToFullPrecision)

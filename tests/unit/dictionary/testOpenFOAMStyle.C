@@ -1,7 +1,8 @@
 // Dictionaries written by hand the way OpenFOAM users write them (banner, FoamFile
 // header, macros, #include, dimensioned entries, regex keys), parsed to the values
 // OpenFOAM's rules give. Files live in tests/unit/dictionary/data.
-#include "testHelpers.H"
+#include "dictionary.H"
+#include "testCase.H"
 
 using namespace packFoam;
 

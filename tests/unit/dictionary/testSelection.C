@@ -1,6 +1,7 @@
 // Run-time selection by `type` with a `<type>Coeffs` sub-dictionary (OpenFOAM's New()):
 // the right factory gets the right coefficients; an unknown type lists the valid ones.
-#include "testHelpers.H"
+#include "dictionary.H"
+#include "testCase.H"
 
 using namespace packFoam;
 using packFoam::test::contains;

@@ -1,6 +1,7 @@
 // Tokenizer: each token type and the line it was read on (the fact checked: the line
 // numbers count newlines in the source, including those inside comments and strings).
-#include "testHelpers.H"
+#include "dictionary.H"
+#include "testCase.H"
 
 using namespace packFoam;
 

@@ -1,6 +1,7 @@
 // Unit words and dimension sets convert to SI by the SI prefix definitions
 // (1 um = 1e-6 m, 1 uJ = 1e-6 J, 1 g = 1e-3 kg); mismatched dimensions are errors.
-#include "testHelpers.H"
+#include "dictionary.H"
+#include "testCase.H"
 
 using namespace packFoam;
 using packFoam::test::contains;

@@ -8,6 +8,7 @@
 #include "fileOps.H"
 #include "initPackCase.H"
 #include "lagrangianIO.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 
@@ -33,31 +34,22 @@ std::string packDict(const std::string& extra = "", const std::string& p = "0.5"
            "        b 2 [um];\n        p " + p + ";\n        fractions number;\n    }\n}\n";
 }
 
-struct TempCase
+// A case with system/initPackDict and constant/geometry; run() runs initPack on it.
+class InitPackCase : public test::TemporaryCase
 {
-    fs::path dir;
-    explicit TempCase(const std::string& initPackDict, const std::string& geometry = geometryText)
+public:
+    explicit InitPackCase(const std::string& initPackDict, const std::string& geometry = geometryText)
+        : TemporaryCase("initPack")
     {
-        static int count = 0;
-        dir = fs::temp_directory_path()
-              / ("initPackTest-" + std::to_string(::getpid()) + "-" + std::to_string(count++));
-        fs::remove_all(dir);
-        fs::create_directories(dir / "system");
-        fs::create_directories(dir / "constant");
-        std::ofstream(dir / "system" / "initPackDict") << initPackDict;
-        std::ofstream(dir / "constant" / "geometry") << geometry;
+        writeFile("system/initPackDict", initPackDict);
+        writeFile("constant/geometry", geometry);
     }
-    ~TempCase() { fs::remove_all(dir); }
     // Run initPack; returns the exit status, output in `out`.
     int run(const std::string& options, std::string& out) const
     {
-        const fs::path log = dir / "log.test";
-        const std::string cmd = std::string(INITPACK_EXE) + " -case " + dir.string() + " " + options
-                                + " > " + log.string() + " 2>&1";
-        const int rc = std::system(cmd.c_str());
-        out = readFile(log);
-        fs::remove(log);
-        return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+        const test::RunResult r = TemporaryCase::run(INITPACK_EXE, options);
+        out = r.output;
+        return r.status;
     }
 };
 
@@ -67,10 +59,10 @@ struct TempCase
 // read back from 0/), and every sphere lies inside the walls.
 TEST(initPack, WrittenPackingHasNoOverlap)
 {
-    TempCase c(packDict());
+    InitPackCase c(packDict());
     std::string out;
     ASSERT_EQ(c.run("", out), 0) << out;
-    const ParticleCloud cloud = readLagrangianCloud(c.dir / "0", "particles");
+    const ParticleCloud cloud = readLagrangianCloud(c.path() / "0", "particles");
     ASSERT_EQ(cloud.size(), 500u);
     const auto& p = cloud.position();
     const auto& r = cloud.radius();
@@ -83,8 +75,8 @@ TEST(initPack, WrittenPackingHasNoOverlap)
         }
         for (std::size_t j = i + 1; j < p.size(); ++j) ASSERT_GE((p[i] - p[j]).norm(), r[i] + r[j]) << i << " " << j;
     }
-    EXPECT_TRUE(fs::exists(c.dir / "VTK" / "particles.pvd"));
-    EXPECT_TRUE(fs::exists(c.dir / "constant" / "polyMesh" / "points"));
+    EXPECT_TRUE(fs::exists(c.path() / "VTK" / "particles.pvd"));
+    EXPECT_TRUE(fs::exists(c.path() / "constant" / "polyMesh" / "points"));
     EXPECT_NE(out.find("minimum surface gap"), std::string::npos);
 }
 
@@ -92,10 +84,10 @@ TEST(initPack, WrittenPackingHasNoOverlap)
 // from the diameters written to 0/lagrangian/particles/d.
 TEST(initPack, PrintedSolidFractionIsVolumeOverRegion)
 {
-    TempCase c(packDict("region { wallOffset 5 [um]; }\n", "0.5", 200));
+    InitPackCase c(packDict("region { wallOffset 5 [um]; }\n", "0.5", 200));
     std::string out;
     ASSERT_EQ(c.run("", out), 0) << out;
-    const std::vector<scalar> d = readScalarField(c.dir / "0" / "lagrangian" / "particles" / "d");
+    const std::vector<scalar> d = readScalarField(c.path() / "0" / "lagrangian" / "particles" / "d");
     scalar v = 0;
     for (scalar x : d) v += pi * x * x * x / 6;
     const scalar phi = v / (50e-6 * 50e-6 * 70e-6);
@@ -109,34 +101,34 @@ TEST(initPack, PrintedSolidFractionIsVolumeOverRegion)
 // Fact: one seed gives byte-identical files; another seed gives other positions.
 TEST(initPack, SameSeedSameFiles)
 {
-    TempCase a(packDict()), b(packDict());
+    InitPackCase a(packDict()), b(packDict());
     std::string out;
     ASSERT_EQ(a.run("", out), 0) << out;
     ASSERT_EQ(b.run("", out), 0) << out;
     for (const char* f : {"positions", "d", "typeId", "origId", "U"})
     {
-        EXPECT_EQ(readFile(a.dir / "0/lagrangian/particles" / f), readFile(b.dir / "0/lagrangian/particles" / f)) << f;
+        EXPECT_EQ(readFile(a.path() / "0/lagrangian/particles" / f), readFile(b.path() / "0/lagrangian/particles" / f)) << f;
     }
     ASSERT_EQ(b.run("-overwrite -seed 2027", out), 0) << out;
-    EXPECT_NE(readFile(a.dir / "0/lagrangian/particles/positions"), readFile(b.dir / "0/lagrangian/particles/positions"));
+    EXPECT_NE(readFile(a.path() / "0/lagrangian/particles/positions"), readFile(b.path() / "0/lagrangian/particles/positions"));
 }
 
 // Fact: an existing time 0 is kept (exit 1) unless -overwrite; -dry-run writes nothing.
 TEST(initPack, RefusesOverwriteAndDryRunWritesNothing)
 {
-    TempCase c(packDict());
+    InitPackCase c(packDict());
     std::string out;
     ASSERT_EQ(c.run("-dry-run", out), 0) << out;
-    EXPECT_FALSE(fs::exists(c.dir / "0"));
-    EXPECT_FALSE(fs::exists(c.dir / "VTK"));
-    EXPECT_FALSE(fs::exists(c.dir / "constant" / "polyMesh"));
+    EXPECT_FALSE(fs::exists(c.path() / "0"));
+    EXPECT_FALSE(fs::exists(c.path() / "VTK"));
+    EXPECT_FALSE(fs::exists(c.path() / "constant" / "polyMesh"));
     ASSERT_EQ(c.run("", out), 0) << out;
-    const std::string before = readFile(c.dir / "0/lagrangian/particles/positions");
+    const std::string before = readFile(c.path() / "0/lagrangian/particles/positions");
     EXPECT_EQ(c.run("-seed 5", out), 1);
     EXPECT_NE(out.find("-overwrite"), std::string::npos) << out;
-    EXPECT_EQ(readFile(c.dir / "0/lagrangian/particles/positions"), before);
+    EXPECT_EQ(readFile(c.path() / "0/lagrangian/particles/positions"), before);
     EXPECT_EQ(c.run("-seed 5 -overwrite", out), 0) << out;
-    EXPECT_NE(readFile(c.dir / "0/lagrangian/particles/positions"), before);
+    EXPECT_NE(readFile(c.path() / "0/lagrangian/particles/positions"), before);
 }
 
 // Fact: bad input stops with the file, the line and the keyword, and writes nothing.
@@ -145,14 +137,14 @@ TEST(initPack, BadInputNamesFileAndLine)
     // line 11 of initPackDict is "        b -2 [um];"
     std::string text = packDict();
     text.replace(text.find("b 2 [um]"), 8, "b -2 [um]");
-    TempCase c(text);
+    InitPackCase c(text);
     std::string out;
     EXPECT_EQ(c.run("", out), 1);
     EXPECT_NE(out.find("initPackDict"), std::string::npos) << out;
     EXPECT_NE(out.find("line 11"), std::string::npos) << out;
-    EXPECT_FALSE(fs::exists(c.dir / "0"));
+    EXPECT_FALSE(fs::exists(c.path() / "0"));
 
-    TempCase m("seed 1;\n" + packDict().substr(packDict().find("order")));
+    InitPackCase m("seed 1;\n" + packDict().substr(packDict().find("order")));
     EXPECT_EQ(m.run("", out), 1);
     EXPECT_NE(out.find("nParticles"), std::string::npos) << out;
 }
@@ -161,12 +153,12 @@ TEST(initPack, BadInputNamesFileAndLine)
 // written (p = 0: 540 spheres of 4 um, solid fraction 0.50 of the box, above RSA's reach).
 TEST(initPack, UnreachableTargetWritesNothing)
 {
-    TempCase c(packDict("", "0.0", 540));
+    InitPackCase c(packDict("", "0.0", 540));
     std::string out;
     EXPECT_EQ(c.run("", out), 1);
     EXPECT_NE(out.find("Placed "), std::string::npos) << out;
     EXPECT_NE(out.find("solid fraction reached"), std::string::npos) << out;
-    EXPECT_FALSE(fs::exists(c.dir / "0"));
+    EXPECT_FALSE(fs::exists(c.path() / "0"));
 }
 
 // Fact: settings are read with units and defaults; a Maxwellian initial velocity has the

@@ -10,6 +10,7 @@
 #include "error.H"
 #include "fileOps.H"
 #include "initPackCase.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 
@@ -128,20 +129,13 @@ TEST(PaperInitialState, lambdaQuarterAtSevenTenthsIsRefused)
     InitPackReport report;
     EXPECT_THROW(makePacking(s, box, report), FatalError);
 
-    static int count = 0;
-    const fs::path dir = fs::temp_directory_path()
-        / ("paperCasesTest-" + std::to_string(::getpid()) + "-" + std::to_string(count++));
-    fs::remove_all(dir);
-    fs::create_directories(dir / "system");
-    fs::create_directories(dir / "constant");
-    std::ofstream(dir / "system" / "initPackDict") << paperDict(0.7, 8);
-    std::ofstream(dir / "constant" / "geometry") << "min (0 0 0) [um];\nmax (160 160 200) [um];\n";
-    const fs::path log = fs::path(dir.string() + ".log");
-    const std::string cmd = std::string(INITPACK_EXE) + " -case " + dir.string() + " > " + log.string() + " 2>&1";
-    const int rc = std::system(cmd.c_str());
-    const std::string out = readFile(log);
-    fs::remove(log);
-    EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 1) << out;
+    const test::TemporaryCase c("paperCases");
+    const fs::path dir = c.path();
+    c.writeFile("system/initPackDict", paperDict(0.7, 8));
+    c.writeFile("constant/geometry", "min (0 0 0) [um];\nmax (160 160 200) [um];\n");
+    const test::RunResult r = c.run(INITPACK_EXE);
+    const std::string& out = r.output;
+    EXPECT_EQ(r.status, 1) << out;
     std::smatch m;
     ASSERT_TRUE(std::regex_search(out, m, std::regex("Placed ([0-9]+) of 5000"))) << out;
     EXPECT_GT(std::stol(m[1]), 0);
@@ -152,5 +146,4 @@ TEST(PaperInitialState, lambdaQuarterAtSevenTenthsIsRefused)
     EXPECT_FALSE(fs::exists(dir / "0"));
     EXPECT_FALSE(fs::exists(dir / "VTK"));
     EXPECT_FALSE(fs::exists(dir / "constant" / "polyMesh"));
-    fs::remove_all(dir);
 }

@@ -1,6 +1,7 @@
 // VTK output read back with VTK's own readers (vtkXMLPolyDataReader, vtkXMLDataParser).
 #include "vtkCloudWriter.H"
 #include "error.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 
@@ -22,18 +23,12 @@
 #include <unistd.h>
 
 using namespace packFoam;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 namespace
 {
 
-fs::path freshDir(const std::string& name)
-{
-    const fs::path p = fs::temp_directory_path() / ("packFoamIOTest_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-}
 
 ParticleCloud makeCloud(std::size_t n)
 {
@@ -71,7 +66,8 @@ TEST(VtkCloudWriter, vtpReadsBackWithVtk)
     extra.addScalar("coordination", coordination);
     extra.addVector("force", force);
 
-    const fs::path dir = freshDir("vtp");
+    const TemporaryCase dirCase("vtp");
+    const fs::path dir = dirCase.path();
     writeCloudVtp(dir / "particles_0.vtp", c, extra);
     EXPECT_EQ(countHidden(dir), 0u); // the temporary was renamed
     {
@@ -128,7 +124,6 @@ TEST(VtkCloudWriter, vtpReadsBackWithVtk)
     VtkExtraFields bad;
     bad.addScalar("short", shortField);
     EXPECT_THROW(writeCloudVtp(dir / "bad.vtp", c, bad), FatalError);
-    fs::remove_all(dir);
 }
 
 // Fact: the .pvd is a VTK Collection that VTK's XML parser reads, with strictly increasing
@@ -136,7 +131,8 @@ TEST(VtkCloudWriter, vtpReadsBackWithVtk)
 // the last drops the later ones; a new series object (a restarted run) continues it.
 TEST(VtkCloudSeries, pvdIsValidIncreasingAndRestartable)
 {
-    const fs::path dir = freshDir("pvd") / "VTK";
+    const TemporaryCase dirCase("pvd");
+    const fs::path dir = dirCase.path() / "VTK";
     const ParticleCloud c = makeCloud(10);
     {
         VtkCloudSeries s(dir);
@@ -192,14 +188,14 @@ TEST(VtkCloudSeries, pvdIsValidIncreasingAndRestartable)
     EXPECT_EQ(times.size(), 2u);
     EXPECT_EQ(readPvd(dir / "particles.pvd").size(), 2u);
     EXPECT_EQ(countHidden(dir), 0u);
-    fs::remove_all(dir.parent_path());
 }
 
 // Fact: the walls file is a closed box of 6 quads over 8 corner points, each quad's
 // normal pointing out of the box, with a `patch` cell array 0..5.
 TEST(VtkCloudWriter, wallsBoxReadsBack)
 {
-    const fs::path dir = freshDir("walls");
+    const TemporaryCase dirCase("walls");
+    const fs::path dir = dirCase.path();
     const vector lo(0, 0, 0), hi(1.6e-4, 1.6e-4, 2e-4);
     writeBoxVtp(dir / "walls.vtp", lo, hi);
     vtkNew<vtkXMLPolyDataReader> reader;
@@ -230,5 +226,4 @@ TEST(VtkCloudWriter, wallsBoxReadsBack)
     EXPECT_LT(sum.norm(), 1e-20);
     ASSERT_NE(poly->GetCellData()->GetArray("patch"), nullptr);
     EXPECT_EQ(poly->GetCellData()->GetArray("patch")->GetTuple1(5), 5);
-    fs::remove_all(dir);
 }

@@ -4,7 +4,7 @@
 #include "error.H"
 #include "fileOps.H"
 #include "foamListIO.H"
-#include "testCloud.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry> // cross()
@@ -12,6 +12,7 @@
 #include <regex>
 
 using namespace packFoam;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 // Fact: the mesh is a closed box: 8 points at the corners, 6 quads each with its
@@ -19,7 +20,8 @@ namespace fs = std::filesystem;
 // (edge x edge), all faces owned by cell 0, no internal faces, 6 patches of 1 face.
 TEST(BoxMesh, oneClosedOutwardOrientedCell)
 {
-    const fs::path c = test::freshDir("boxMesh");
+    const TemporaryCase cCase("boxMesh");
+    const fs::path c = cCase.path();
     const vector lo(0, 0, 0), hi(160e-6, 160e-6, 200e-6);
     writeBoxMesh(c, lo, hi);
     const fs::path m = c / "constant/polyMesh";
@@ -57,7 +59,6 @@ TEST(BoxMesh, oneClosedOutwardOrientedCell)
     for (const char* patch : boxPatchNames)
         EXPECT_NE(boundary.find(std::string("    ") + patch + "\n"), std::string::npos) << patch;
     EXPECT_EQ(readFoamFile(m / "boundary").foamClass, "polyBoundaryMesh");
-    fs::remove_all(c);
 }
 
 namespace
@@ -92,7 +93,8 @@ std::vector<std::array<int, 4>> readFaces(const fs::path& file)
 // at its own index.
 TEST(BoxMesh, typePerFace)
 {
-    const fs::path c = test::freshDir("boxMeshTypes");
+    const TemporaryCase cCase("boxMeshTypes");
+    const fs::path c = cCase.path();
     writeBoxMesh(c, vector(0, 0, 0), vector(1e-4, 1e-4, 2e-4), {"cyclic", "cyclic", "wall", "wall", "wall", "patch"});
     const std::string boundary = readFile(c / "constant/polyMesh/boundary");
     const char* expected[6] = {"cyclic", "cyclic", "wall", "wall", "wall", "patch"};
@@ -107,7 +109,6 @@ TEST(BoxMesh, typePerFace)
         EXPECT_EQ(entry(b, "inGroups"), t == "patch" ? "" : "1(" + t + ")") << boxPatchNames[p];
         EXPECT_EQ(entry(b, "neighbourPatch"), t == "cyclic" ? boxPatchNames[p ^ 1] : "") << boxPatchNames[p];
     }
-    fs::remove_all(c);
 }
 
 // Fact: the two faces of every axis are the halves OpenFOAM pairs in a cyclic: the second
@@ -115,7 +116,8 @@ TEST(BoxMesh, typePerFace)
 // corner (so their normals are opposite and their first points correspond).
 TEST(BoxMesh, opposingFacesMatchAsCyclicHalves)
 {
-    const fs::path c = test::freshDir("boxMeshCyclic");
+    const TemporaryCase cCase("boxMeshCyclic");
+    const fs::path c = cCase.path();
     const vector lo(1e-5, -2e-5, 0), hi(1.7e-4, 1.4e-4, 2e-4);
     writeBoxMesh(c, lo, hi, "cyclic");
     const std::vector<vector> p = readVectorList(readFoamFile(c / "constant/polyMesh/points"));
@@ -136,14 +138,14 @@ TEST(BoxMesh, opposingFacesMatchAsCyclicHalves)
     const std::string boundary = readFile(c / "constant/polyMesh/boundary");
     for (int q = 0; q < 6; ++q)
         EXPECT_EQ(entry(patchBlock(boundary, boxPatchNames[q]), "neighbourPatch"), boxPatchNames[q ^ 1]);
-    fs::remove_all(c);
 }
 
 // Fact: the single-type form still works as before: the default is six walls, byte-identical
 // to the per-face form with six walls; "patch" gives six plain patches without a group.
 TEST(BoxMesh, singleTypeFormUnchanged)
 {
-    const fs::path a = test::freshDir("boxMeshOldA"), b = test::freshDir("boxMeshOldB");
+    const TemporaryCase aCase("boxMeshOldA"), bCase("boxMeshOldB");
+    const fs::path a = aCase.path(), b = bCase.path();
     const vector lo(0, 0, 0), hi(160e-6, 160e-6, 200e-6);
     writeBoxMesh(a, lo, hi);
     writeBoxMesh(b, lo, hi, {"wall", "wall", "wall", "wall", "wall", "wall"});
@@ -162,15 +164,14 @@ TEST(BoxMesh, singleTypeFormUnchanged)
         EXPECT_EQ(entry(patchBlock(boundary, patch), "type"), "patch");
         EXPECT_EQ(entry(patchBlock(boundary, patch), "inGroups"), "");
     }
-    fs::remove_all(a);
-    fs::remove_all(b);
 }
 
 // Fact: a cyclic face whose opposite face is not cyclic, or a type that is not a word, is
 // refused (FatalError naming the faces) before anything is written.
 TEST(BoxMesh, unpairedCyclicRefusedBeforeWriting)
 {
-    const fs::path c = test::freshDir("boxMeshBad");
+    const TemporaryCase cCase("boxMeshBad");
+    const fs::path c = cCase.path();
     const vector lo(0, 0, 0), hi(1e-4, 1e-4, 1e-4);
     try
     {
@@ -186,5 +187,4 @@ TEST(BoxMesh, unpairedCyclicRefusedBeforeWriting)
     EXPECT_THROW(writeBoxMesh(c, lo, hi, {"wall", "wall", "wall", "wall", "wall", "wall; x"}), FatalError);
     EXPECT_THROW(writeBoxMesh(c, lo, hi, {"wall", "", "wall", "wall", "wall", "wall"}), FatalError);
     EXPECT_FALSE(fs::exists(c / "constant"));
-    fs::remove_all(c);
 }

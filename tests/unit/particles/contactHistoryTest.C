@@ -2,12 +2,13 @@
 #include "contactHistory.H"
 #include "error.H"
 #include "fileOps.H"
-#include "testCloud.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 #include <cstring>
 
 using namespace packFoam;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 // Fact: history written then read is bit-identical in ascii and binary, ids beyond 32 bits
@@ -18,7 +19,8 @@ TEST(ContactHistory, roundTripIsBitExact)
     h.push_back({3, 5, vector(1.0 / 3.0, -2e-10, 0.0)});
     h.push_back({(label(1) << 40) + 1, 7, vector(-0.0, 1e-300, 4.5e-9)});
     h.push_back({9, ContactHistoryRecord::wallId(4), vector(1e-12, 2e-12, 3e-12)});
-    const fs::path dir = test::freshDir("history");
+    const TemporaryCase dirCase("history");
+    const fs::path dir = dirCase.path();
     for (WriteFormat fmt : {WriteFormat::ascii, WriteFormat::binary})
     {
         const fs::path f = contactHistoryFile(dir / "0.1", "particles");
@@ -38,14 +40,14 @@ TEST(ContactHistory, roundTripIsBitExact)
     // An empty history is a valid file.
     writeContactHistory(dir / "empty", {}, WriteFormat::binary);
     EXPECT_TRUE(readContactHistory(dir / "empty").empty());
-    fs::remove_all(dir);
 }
 
 // Fact: the class is not a ...Field (so per-particle field readers skip it), and a record
 // count that disagrees with the records is an error naming the file.
 TEST(ContactHistory, classAndCountChecked)
 {
-    const fs::path dir = test::freshDir("historyBad");
+    const TemporaryCase dirCase("historyBad");
+    const fs::path dir = dirCase.path();
     writeContactHistory(dir / "contactHistory", {{1, 2, vector(0, 0, 0)}}, WriteFormat::ascii);
     const FoamFileData f = readFoamFile(dir / "contactHistory");
     EXPECT_EQ(f.foamClass, "contactHistoryList");
@@ -53,5 +55,4 @@ TEST(ContactHistory, classAndCountChecked)
     writeFileAtomic(dir / "contactHistory", bad);
     try { readContactHistory(dir / "contactHistory"); FAIL(); }
     catch (const FatalIOError& e) { EXPECT_EQ(e.file(), (dir / "contactHistory").string()); }
-    fs::remove_all(dir);
 }

@@ -3,6 +3,7 @@
 #include "dictionary.H"
 #include "error.H"
 #include "fileOps.H"
+#include "testCase.H"
 #include "testCloud.H"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <sstream>
 
 using namespace packFoam;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 namespace
@@ -62,7 +64,8 @@ TEST(LagrangianIO, roundTripIsBitExactAsciiAndBinary)
     const ParticleCloud cloud = test::awkwardCloud(500);
     for (WriteFormat fmt : {WriteFormat::ascii, WriteFormat::binary})
     {
-        const fs::path t = test::freshDir(std::string("rt_") + formatWord(fmt)) / "0.001";
+        const TemporaryCase tCase(std::string("rt_") + formatWord(fmt));
+        const fs::path t = tCase.path() / "0.001";
         LagrangianWriteOptions o;
         o.format = fmt;
         o.precision = 17;
@@ -70,7 +73,6 @@ TEST(LagrangianIO, roundTripIsBitExactAsciiAndBinary)
         const ParticleCloud back = readLagrangianCloud(t, "particles");
         SCOPED_TRACE(formatWord(fmt));
         expectSameCloud(cloud, back, true);
-        fs::remove_all(t.parent_path());
     }
 }
 
@@ -79,7 +81,8 @@ TEST(LagrangianIO, roundTripIsBitExactAsciiAndBinary)
 TEST(LagrangianIO, positionsAndDiameterExactAtLowWritePrecision)
 {
     const ParticleCloud cloud = test::awkwardCloud(200);
-    const fs::path t = test::freshDir("lowprec") / "0";
+    const TemporaryCase tCase("lowprec");
+    const fs::path t = tCase.path() / "0";
     LagrangianWriteOptions o;
     o.precision = 6;
     writeLagrangianCloud(t, cloud, o);
@@ -88,7 +91,6 @@ TEST(LagrangianIO, positionsAndDiameterExactAtLowWritePrecision)
     EXPECT_TRUE(bitEqual(cloud.radius(), back.radius()));
     for (std::size_t i = 0; i < cloud.size(); ++i)
         EXPECT_NEAR(back.U()[i].x(), cloud.U()[i].x(), 5e-6 * std::abs(cloud.U()[i].x()) + 1e-300);
-    fs::remove_all(t.parent_path());
 }
 
 // Fact (measured with ParaView 5.11 / OpenFOAM v1912; doc/output-formats.md): positions rows are
@@ -96,7 +98,8 @@ TEST(LagrangianIO, positionsAndDiameterExactAtLowWritePrecision)
 TEST(LagrangianIO, positionsRowsAreVectorThenCell)
 {
     const ParticleCloud cloud = test::awkwardCloud(50);
-    const fs::path t = test::freshDir("rows") / "0";
+    const TemporaryCase tCase("rows");
+    const fs::path t = tCase.path() / "0";
     writeLagrangianCloud(t, cloud);
     const std::vector<std::string> l = lines(readFile(t / "lagrangian/particles/positions"));
     const std::regex row(R"(^\(([-+0-9.eE]+) ([-+0-9.eE]+) ([-+0-9.eE]+)\) -1$)");
@@ -111,7 +114,6 @@ TEST(LagrangianIO, positionsRowsAreVectorThenCell)
     }
     EXPECT_EQ(rows, cloud.size());
     EXPECT_EQ(declared, cloud.size());
-    fs::remove_all(t.parent_path());
 }
 
 // Fact: header classes and locations are those OpenFOAM uses (doc/output-formats.md): Cloud<...> for
@@ -120,7 +122,8 @@ TEST(LagrangianIO, positionsRowsAreVectorThenCell)
 TEST(LagrangianIO, headerClassesAndCloudProperties)
 {
     const ParticleCloud cloud = test::awkwardCloud(10);
-    const fs::path t = test::freshDir("classes") / "stage.tmp";
+    const TemporaryCase tCase("classes");
+    const fs::path t = tCase.path() / "stage.tmp";
     LagrangianWriteOptions o;
     o.timeName = "0.5"; // written into a staging directory whose name is not the time
     writeLagrangianCloud(t, cloud, o);
@@ -143,7 +146,6 @@ TEST(LagrangianIO, headerClassesAndCloudProperties)
     EXPECT_EQ(props.get<std::vector<std::string>>("speciesNames"),
               (std::vector<std::string>{"large", "small"}));
     EXPECT_EQ(props.subDict("FoamFile").get<std::string>("location"), "0.5/uniform/lagrangian/particles");
-    fs::remove_all(t.parent_path());
 }
 
 // Fact (OpenFOAM conventions: IOobject::writeHeader, UList::writeList,
@@ -153,7 +155,8 @@ TEST(LagrangianIO, headerClassesAndCloudProperties)
 TEST(LagrangianIO, binaryLayoutFollowsOpenFOAM)
 {
     const ParticleCloud cloud = test::awkwardCloud(20);
-    const fs::path t = test::freshDir("binlayout") / "0";
+    const TemporaryCase tCase("binlayout");
+    const fs::path t = tCase.path() / "0";
     LagrangianWriteOptions o;
     o.format = WriteFormat::binary;
     writeLagrangianCloud(t, cloud, o);
@@ -190,14 +193,14 @@ TEST(LagrangianIO, binaryLayoutFollowsOpenFOAM)
         ASSERT_EQ(rec[30], '\n');
     }
     EXPECT_EQ(rec[0], ')');
-    fs::remove_all(t.parent_path());
 }
 
 // Fact: OpenFOAM writes lists whose entries are all equal as `N{v}` and short lists inline
 // as `N(a b c)`; both read back as N values.
 TEST(LagrangianIO, readsUniformAndInlineLists)
 {
-    const fs::path t = test::freshDir("uniform") / "0";
+    const TemporaryCase tCase("uniform");
+    const fs::path t = tCase.path() / "0";
     const fs::path dir = t / "lagrangian/particles";
     fs::create_directories(dir);
     writeFileAtomic(dir / "positions", header("Cloud<basicKinematicCollidingParcel>", "positions")
@@ -222,7 +225,6 @@ TEST(LagrangianIO, readsUniformAndInlineLists)
     EXPECT_EQ(readVectorField(dir / "U", 3)[2], vector(1, 1, 1));
     writeFileAtomic(dir / "e", header("scalarField", "e", "binary") + "\n0\n");
     EXPECT_TRUE(readScalarField(dir / "e").empty());
-    fs::remove_all(t.parent_path());
 }
 
 // Fact: a field whose size differs from the number of positions is a FatalIOError that
@@ -230,7 +232,8 @@ TEST(LagrangianIO, readsUniformAndInlineLists)
 TEST(LagrangianIO, sizeMismatchNamesTheFile)
 {
     const ParticleCloud cloud = test::awkwardCloud(5);
-    const fs::path t = test::freshDir("mismatch") / "0";
+    const TemporaryCase tCase("mismatch");
+    const fs::path t = tCase.path() / "0";
     writeLagrangianCloud(t, cloud);
     const fs::path u = t / "lagrangian/particles/U";
     writeFileAtomic(u, header("vectorField", "U") + "4\n(\n(0 0 0)\n(0 0 0)\n(0 0 0)\n(0 0 0)\n)\n");
@@ -245,13 +248,13 @@ TEST(LagrangianIO, sizeMismatchNamesTheFile)
         EXPECT_NE(std::string(e.what()).find(u.string()), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("4 values"), std::string::npos) << e.what();
     }
-    fs::remove_all(t.parent_path());
 }
 
 // Fact: malformed lists are errors with file and line, never silently shortened data.
 TEST(LagrangianIO, malformedListsAreErrorsWithLine)
 {
-    const fs::path dir = test::freshDir("malformed");
+    const TemporaryCase dirCase("malformed");
+    const fs::path dir = dirCase.path();
     struct Case { const char* body; int line; };
     const Case cases[] = {
         // the header takes lines 1-7; the body starts on line 8
@@ -285,19 +288,18 @@ TEST(LagrangianIO, malformedListsAreErrorsWithLine)
     // no header
     writeFileAtomic(dir / "d", "3(1 2 3)");
     EXPECT_THROW(readScalarField(dir / "d"), FatalIOError);
-    fs::remove_all(dir);
 }
 
 // Fact: a cloud with only barycentric `coordinates` (OpenFOAM's default) is refused with a
 // message, not read as 0 particles.
 TEST(LagrangianIO, coordinatesOnlyCloudIsRefused)
 {
-    const fs::path t = test::freshDir("coords") / "0";
+    const TemporaryCase tCase("coords");
+    const fs::path t = tCase.path() / "0";
     fs::create_directories(t / "lagrangian/particles");
     writeFileAtomic(t / "lagrangian/particles/coordinates", header("Cloud<passiveParticle>", "coordinates") + "0()");
     try { readLagrangianCloud(t); FAIL(); }
     catch (const FatalIOError& e) { EXPECT_NE(std::string(e.what()).find("coordinates"), std::string::npos); }
-    fs::remove_all(t.parent_path());
 }
 
 // Fact: a 100k-particle cloud written and read back is the same cloud, bit for bit.
@@ -308,13 +310,13 @@ TEST(LagrangianIO, largeCloudRoundTripsExactly)
     const ParticleCloud cloud = test::awkwardCloud(100000);
     for (WriteFormat fmt : {WriteFormat::ascii, WriteFormat::binary})
     {
-        const fs::path t = test::freshDir(std::string("large_") + formatWord(fmt)) / "0";
+        const TemporaryCase tCase(std::string("large_") + formatWord(fmt));
+        const fs::path t = tCase.path() / "0";
         LagrangianWriteOptions o;
         o.format = fmt;
         o.precision = 17;
         writeLagrangianCloud(t, cloud, o);
         const ParticleCloud back = readLagrangianCloud(t);
         expectSameCloud(cloud, back, true);
-        fs::remove_all(t.parent_path());
     }
 }

@@ -1,25 +1,13 @@
-// Shared fixture for the particles tests: a temporary directory and a cloud whose values
-// exercise round-off (thirds, tiny and huge magnitudes, negative zero).
+// Fixture for the particles tests: a cloud whose values exercise round-off (thirds, tiny and
+// huge magnitudes, negative zero). Temporary directories: TemporaryCase (tests/common/testCase.H).
 #pragma once
 
 #include "particleCloud.H"
 
-#include <filesystem>
 #include <random>
-#include <string>
-#include <unistd.h>
 
 namespace packFoam::test
 {
-
-inline std::filesystem::path freshDir(const std::string& name)
-{
-    const std::filesystem::path p = std::filesystem::temp_directory_path()
-        / ("packFoamTest_" + name + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(p);
-    std::filesystem::create_directories(p);
-    return p;
-}
 
 inline ParticleCloud awkwardCloud(std::size_t n, unsigned seed = 7)
 {

@@ -4,27 +4,20 @@
 #include "error.H"
 #include "fileOps.H"
 #include "postFitData.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <unistd.h>
 
 using namespace packFoam;
 
-namespace
-{
-std::filesystem::path scratch()
-{
-    const auto d = std::filesystem::temp_directory_path() / ("packFoamPostFit_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-}
-} // namespace
+using packFoam::test::TemporaryCase;
 
 TEST(PostFitData, ConcatenatesFilesAndSelectsRows)
 {
-    const auto d = scratch();
+    const TemporaryCase dCase("postFitData");
+    const std::filesystem::path d = dCase.path();
     writeFileAtomic(d / "a.dat", "# p [-]  eps [uJ]  phi [-]\n0.7 0 0.60\n1.0 0 0.58\n0.7 10 0.59\n");
     writeFileAtomic(d / "b.dat", "# p eps phi\n0.7 0 0.61\n");
     FitDataRequest r;
@@ -53,13 +46,13 @@ TEST(PostFitData, ConcatenatesFilesAndSelectsRows)
     scalar v;
     EXPECT_THROW(parseWhere("p0.7", col, v), FatalError);
     EXPECT_THROW(parseWhere("p=abc", col, v), FatalError);
-    std::filesystem::remove_all(d);
 }
 
 TEST(PostFitData, OutputThatIsAnInputIsRefused)
 {
     namespace fs = std::filesystem;
-    const auto d = scratch();
+    const TemporaryCase dCase("postFitData");
+    const std::filesystem::path d = dCase.path();
     writeFileAtomic(d / "in.dat", "# x y\n1 2\n");
     fs::create_directories(d / "sub");
     const std::vector<std::string> in{(d / "in.dat").string()};
@@ -77,15 +70,12 @@ TEST(PostFitData, OutputThatIsAnInputIsRefused)
     };
     EXPECT_TRUE(refused(d / "in.dat"));                  // the same path
     EXPECT_TRUE(refused(d / "sub" / ".." / "in.dat"));   // another spelling
-    fs::remove(d / "link.dat");
     fs::create_symlink(d / "in.dat", d / "link.dat");
     EXPECT_TRUE(refused(d / "link.dat"));                // a symlink to it
-    fs::remove(d / "hard.dat");
     fs::create_hard_link(d / "in.dat", d / "hard.dat");
     EXPECT_TRUE(refused(d / "hard.dat"));                // a hard link: same inode
     EXPECT_TRUE(refused(d / "sub"));                     // a directory
     EXPECT_FALSE(refused(d / "out.dat"));                // a new file
     writeFileAtomic(d / "other.dat", "# x y\n1 2\n");
     EXPECT_FALSE(refused(d / "other.dat"));              // an existing file that is no input
-    fs::remove_all(d);
 }

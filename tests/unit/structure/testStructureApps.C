@@ -7,6 +7,7 @@
 // offset are refused; nothing written under -dry-run.
 #include "lagrangianIO.H"
 #include "structureTestHelpers.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 
@@ -28,63 +29,38 @@ namespace
 const double um = 1e-6;
 const double a = 4.05 * um;
 
-class LatticeCase
+class LatticeCase : public test::TemporaryCase
 {
 public:
     // The FCC lattice at time 0, or `cloud` in a walled box of side `side` at each of `times`.
     explicit LatticeCase(const std::string& tag, const ParticleCloud* cloud = nullptr, double side = 8 * a,
                          const std::vector<std::string>& times = {"0"})
+        : TemporaryCase("structure-" + tag)
     {
-        dir_ = fs::temp_directory_path() / ("packFoamStructure-" + tag + "-" + std::to_string(::getpid()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_ / "constant");
-        fs::create_directories(dir_ / "system");
+        mkdir("constant");
+        mkdir("system");
         const ParticleCloud c = cloud ? *cloud : lattice(Lattice::fcc, 8, a);
         LagrangianWriteOptions o;
         o.precision = 17;
         for (const auto& t : times)
         {
             o.timeName = t;
-            writeLagrangianCloud(dir_ / t, c, o);
+            writeLagrangianCloud(path() / t, c, o);
         }
         std::ostringstream g;
         g.precision(17);
         g << "FoamFile { version 2.0; format ascii; class dictionary; object geometry; }\n"
           << "type box;\nmin (0 0 0);\nmax (" << side << ' ' << side << ' ' << side << ");\n";
-        write("constant/geometry", g.str());
-        write("constant/g", "FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; object g; }\n"
-                            "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n");
-    }
-    ~LatticeCase()
-    {
-        if (std::getenv("PACKFOAM_KEEP_TEST_CASES")) return;
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    void write(const std::string& rel, const std::string& text) const { std::ofstream(dir_ / rel) << text; }
-    std::string read(const std::string& rel) const
-    {
-        std::ifstream in(dir_ / rel);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
+        writeFile("constant/geometry", g.str());
+        writeFile("constant/g", "FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; object g; }\n"
+                                "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n");
     }
     int run(const std::string& exe, const std::string& args, std::string& output) const
     {
-        const fs::path log = fs::path(dir_.string() + ".log");
-        const std::string cmd = "'" + exe + "' -case '" + dir_.string() + "' " + args + " > '" + log.string() + "' 2>&1";
-        const int rc = std::system(cmd.c_str());
-        std::ifstream in(log);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        output = ss.str();
-        fs::remove(log);
-        return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+        const test::RunResult r = TemporaryCase::run(exe, args);
+        output = r.output;
+        return r.status;
     }
-    const fs::path& dir() const { return dir_; }
-
-private:
-    fs::path dir_;
 };
 
 // Rows of a table (lines not starting with '#').
@@ -109,7 +85,7 @@ std::vector<std::vector<double>> rows(const std::string& text)
 TEST(PostRDF, fccCasePeaksAtLatticeDistances)
 {
     LatticeCase c("rdf");
-    c.write("system/postRDFDict", "wallOffset 8 [um];\nnShells 70;\n");
+    c.writeFile("system/postRDFDict", "wallOffset 8 [um];\nnShells 70;\n");
     std::string out;
     ASSERT_EQ(c.run(POSTRDF_EXE, "", out), 0) << out;
     const std::string rdf = c.read("postProcessing/postRDF/0/rdf.dat");
@@ -129,16 +105,16 @@ TEST(PostRDF, badSettingsRefusedAndHelp)
 {
     LatticeCase c("rdfBad");
     std::string out;
-    c.write("system/postRDFDict", "wallOffset 8 [um];\nnShells many;\n");
+    c.writeFile("system/postRDFDict", "wallOffset 8 [um];\nnShells many;\n");
     EXPECT_NE(c.run(POSTRDF_EXE, "", out), 0);
     EXPECT_NE(out.find("postRDFDict"), std::string::npos) << out;
     EXPECT_NE(out.find("line 2"), std::string::npos) << out;
     EXPECT_NE(out.find("nShells"), std::string::npos) << out;
-    c.write("system/postRDFDict", "wallOffset 8 [um];\n");
+    c.writeFile("system/postRDFDict", "wallOffset 8 [um];\n");
     EXPECT_NE(c.run(POSTRDF_EXE, "", out), 0); // 150 x 0.1 um = 15 um > 8 um
     EXPECT_NE(out.find("wallOffset"), std::string::npos) << out;
     EXPECT_EQ(c.run(POSTRDF_EXE, "-nShells 70 -dry-run", out), 0) << out;
-    EXPECT_FALSE(fs::exists(c.dir() / "postProcessing"));
+    EXPECT_FALSE(fs::exists(c.path() / "postProcessing"));
     EXPECT_EQ(c.run(POSTRDF_EXE, "-help", out), 0);
     EXPECT_NE(out.find("Usage: postRDF"), std::string::npos) << out;
     EXPECT_NE(out.find("-nShells"), std::string::npos) << out;
@@ -149,7 +125,7 @@ TEST(PostRDF, badSettingsRefusedAndHelp)
 TEST(PostG6, fccCaseIsPerfectlyOrdered)
 {
     LatticeCase c("g6");
-    c.write("system/postG6Dict", "neighbours nNearest;\nn 12;\nwallOffset 8 [um];\nnShells 50;\n");
+    c.writeFile("system/postG6Dict", "neighbours nNearest;\nn 12;\nwallOffset 8 [um];\nnShells 50;\n");
     std::string out;
     ASSERT_EQ(c.run(POSTG6_EXE, "", out), 0) << out;
     const auto summary = rows(c.read("postProcessing/postG6/0/summary.dat"));
@@ -169,7 +145,7 @@ TEST(PostG6, fccCaseIsPerfectlyOrdered)
     const std::string q6 = c.read("0/lagrangian/particles/q6");
     EXPECT_NE(q6.find("0.574524"), std::string::npos) << q6.substr(0, 800);
     EXPECT_NE(c.read("0/lagrangian/particles/psi6").find("\n1\n"), std::string::npos);
-    c.write("system/postG6Dict", "neighbours voronoi;\n");
+    c.writeFile("system/postG6Dict", "neighbours voronoi;\n");
     EXPECT_NE(c.run(POSTG6_EXE, "", out), 0);
     EXPECT_NE(out.find("not available yet"), std::string::npos) << out;
 }
@@ -188,7 +164,7 @@ TEST(PostRDF, realizationsAndTimesAreAveraged)
     ASSERT_EQ(B.run(POSTRDF_EXE, "-time 0", out), 0) << out;
     const auto gA = rows(A.read("postProcessing/postRDF/0/rdf.dat"));
     const auto gB = rows(B.read("postProcessing/postRDF/0/rdf.dat"));
-    ASSERT_EQ(A.run(POSTRDF_EXE, "-time 0 -cases '" + B.dir().string() + "'", out), 0) << out;
+    ASSERT_EQ(A.run(POSTRDF_EXE, "-time 0 -cases '" + B.path().string() + "'", out), 0) << out;
     const auto gAB = rows(A.read("postProcessing/postRDF/0/rdf.dat"));
     ASSERT_EQ(gAB.size(), 150u);
     ASSERT_EQ(gAB[0].size(), 9u); // r, g, err, three pairs with errors
@@ -211,8 +187,8 @@ TEST(PostRDF, realizationsAndTimesAreAveraged)
         EXPECT_NEAR(g01[k][2], 0, 1e-8);
     }
     // A realization with a different number of selected times is refused.
-    ASSERT_EQ(A.run(POSTRDF_EXE, "-cases '" + B.dir().string() + "' -time 0:1", out), 0) << out;
-    fs::remove_all(B.dir() / "1");
-    EXPECT_NE(A.run(POSTRDF_EXE, "-cases '" + B.dir().string() + "' -time 0:1", out), 0);
+    ASSERT_EQ(A.run(POSTRDF_EXE, "-cases '" + B.path().string() + "' -time 0:1", out), 0) << out;
+    fs::remove_all(B.path() / "1");
+    EXPECT_NE(A.run(POSTRDF_EXE, "-cases '" + B.path().string() + "' -time 0:1", out), 0);
     EXPECT_NE(out.find("selected times"), std::string::npos) << out;
 }

@@ -9,6 +9,7 @@
 #include "error.H"
 #include "fileOps.H"
 #include "lagrangianIO.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 
@@ -27,15 +28,14 @@ const scalar um = 1e-6;
 
 struct LatticeCase
 {
-    fs::path dir;
+    test::TemporaryCase tmp{"postVoronoi"};
+    fs::path dir = tmp.path();
     ParticleCloud cloud;
     const scalar a = 4 * um;
     static constexpr int n = 5;
 
     explicit LatticeCase(const std::string& dict = "")
     {
-        dir = fs::temp_directory_path() / ("postVoronoiTest_" + std::to_string(::getpid()));
-        fs::remove_all(dir);
         fs::create_directories(dir / "constant");
         fs::create_directories(dir / "system");
         writeFileAtomic(dir / "constant" / "geometry", "min (0 0 0) [um]; max (20 20 20) [um];\n");
@@ -51,7 +51,6 @@ struct LatticeCase
         cloud.addParticle(vector(10.3, 10, 10) * um, 0.4 * um, 1, 7);
         writeLagrangianCloud(dir / "0.001", cloud);
     }
-    ~LatticeCase() { fs::remove_all(dir); }
 
     argList args() const
     {

@@ -1,29 +1,23 @@
-// Helpers for the case tests: a case in a temporary directory made from the files of the
-// binarySettling tutorial (constant/, system/) with values edited, the built executables
-// run on it (exit status and output), the files left on disk, and a dense time-0 pile
-// written directly (many contacts within a few steps, so a short run exercises contact
-// history, neighbour-list rebuilds and re-sorting).
+// The case tests' fixtures: TutorialCase, a TemporaryCase (tests/common/testCase.H) made
+// from the files of the binarySettling tutorial (constant/, system/) whose values the tests
+// edit and on which they run the built executables; and a dense time-0 pile written directly
+// (many contacts within a few steps, so a short run exercises contact history,
+// neighbour-list rebuilds and re-sorting), with its brute-force overlap count.
 #pragma once
 
 #include "fileOps.H"
 #include "lagrangianIO.H"
 #include "particleCloud.H"
+#include "testCase.H"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <regex>
-#include <set>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
-#include <vector>
 
 namespace packFoam
 {
@@ -32,112 +26,25 @@ namespace casetest
 
 namespace fs = std::filesystem;
 
-inline const fs::path tutorialDir()
+using test::num;
+using test::numberAfter;
+using test::RunResult;
+using test::TemporaryCase;
+
+inline fs::path tutorialDir()
 {
     return fs::path(PACKFOAM_SOURCE_DIR) / "tutorials" / "packFoam" / "binarySettling";
 }
 
-struct RunResult
-{
-    int status = -1;     // exit status (-1: killed by a signal)
-    std::string output;  // stdout and stderr together
-};
-
-class TutorialCase
+// A temporary case holding the tutorial's constant/ and system/ (no time directories).
+class TutorialCase : public TemporaryCase
 {
 public:
-    // A fresh directory with the tutorial's constant/ and system/ (no time directories).
-    explicit TutorialCase(const std::string& tag)
+    explicit TutorialCase(const std::string& tag) : TemporaryCase(tag)
     {
-        static int counter = 0;
-        dir_ = fs::temp_directory_path()
-            / ("packFoamCaseTest-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
         for (const char* sub : {"constant", "system"})
-            fs::copy(tutorialDir() / sub, dir_ / sub, fs::copy_options::recursive);
+            fs::copy(tutorialDir() / sub, path() / sub, fs::copy_options::recursive);
     }
-    ~TutorialCase()
-    {
-        if (!std::getenv("PACKFOAM_KEEP_TEST_CASES"))
-        {
-            std::error_code ec;
-            fs::remove_all(dir_, ec);
-        }
-    }
-    TutorialCase(const TutorialCase&) = delete;
-    TutorialCase& operator=(const TutorialCase&) = delete;
-
-    const fs::path& dir() const { return dir_; }
-    fs::path path(const std::string& rel) const { return dir_ / rel; }
-    std::string read(const std::string& rel) const { return readFile(dir_ / rel); }
-    void write(const std::string& rel, const std::string& text) const
-    {
-        fs::create_directories((dir_ / rel).parent_path());
-        std::ofstream(dir_ / rel, std::ios::binary) << text;
-    }
-
-    // Replace the text matched by `pattern` (ECMAScript regex) in file `rel`; it must match
-    // exactly once, so a changed tutorial fails loudly here rather than silently testing
-    // something else.
-    void replace(const std::string& rel, const std::string& pattern, const std::string& replacement) const
-    {
-        const std::string text = read(rel);
-        const std::regex re(pattern);
-        const auto n = std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator());
-        if (n != 1)
-            throw std::runtime_error("pattern '" + pattern + "' matches " + std::to_string(n) + " times in " + rel);
-        write(rel, std::regex_replace(text, re, replacement));
-    }
-
-    // Set `keyword value;` on the line where `keyword` starts an entry (exactly one such
-    // line in the file, at any depth).
-    void set(const std::string& rel, const std::string& keyword, const std::string& value) const
-    {
-        replace(rel, "(^|\\n)([ \\t]*)" + keyword + "[ \\t]+[^;\\n]*;", "$1$2" + keyword + " " + value + ";");
-    }
-
-    // Run `exe -case <dir> args`, output to a file outside the case.
-    RunResult run(const std::string& exe, const std::string& args = "") const
-    {
-        const fs::path log = fs::path(dir_.string() + ".log");
-        const std::string cmd = "'" + exe + "' -case '" + dir_.string() + "' " + args + " > '" + log.string()
-            + "' 2>&1";
-        const int rc = std::system(cmd.c_str());
-        RunResult r;
-        r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-        r.output = readFile(log);
-        fs::remove(log);
-        return r;
-    }
-
-    // Every path below the case (relative), for "nothing was written" checks.
-    std::set<std::string> tree() const
-    {
-        std::set<std::string> out;
-        for (const auto& e : fs::recursive_directory_iterator(dir_))
-            out.insert(fs::relative(e.path(), dir_).string());
-        return out;
-    }
-
-    // Time directories (names that parse as numbers), sorted by time.
-    std::vector<std::pair<double, std::string>> times() const
-    {
-        std::vector<std::pair<double, std::string>> t;
-        for (const auto& e : fs::directory_iterator(dir_))
-        {
-            if (!e.is_directory()) continue;
-            const std::string name = e.path().filename().string();
-            char* end = nullptr;
-            const double v = std::strtod(name.c_str(), &end);
-            if (end && *end == '\0' && !name.empty()) t.emplace_back(v, name);
-        }
-        std::sort(t.begin(), t.end());
-        return t;
-    }
-
-private:
-    fs::path dir_;
 };
 
 // -- Deterministic numbers (portable: no std:: distributions) -----------------------------
@@ -279,22 +186,6 @@ inline bool allFinite(const ParticleCloud& c, std::string& why)
         }
     }
     return true;
-}
-
-// First number after `key` in `text` (NaN if absent).
-inline double numberAfter(const std::string& text, const std::string& key)
-{
-    const auto at = text.find(key);
-    if (at == std::string::npos) return std::nan("");
-    return std::strtod(text.c_str() + at + key.size(), nullptr);
-}
-
-inline std::string num(double v)
-{
-    std::ostringstream os;
-    os.precision(17);
-    os << v;
-    return os.str();
 }
 
 } // namespace casetest

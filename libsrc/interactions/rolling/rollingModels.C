@@ -1,2 +1,0 @@
-// Rolling models: inline in the header (the pair loop's hot path).
-#include "rollingModels.H"
