@@ -3,7 +3,6 @@ cmake_minimum_required(VERSION 3.18)
 project(packFoam VERSION 0.1.0 LANGUAGES CXX)
 
 option(PACKFOAM_OPENMP   "Build with OpenMP threading"                         ON)
-option(PACKFOAM_SINGLE   "Single precision for relative quantities (positions stay double)" OFF)
 option(PACKFOAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviourSanitizer" OFF)
 option(PACKFOAM_MPI      "Reserved for MPI domain decomposition (not implemented)" OFF)
 option(PACKFOAM_TESTS    "Build unit and case tests"                            ON)

@@ -1,4 +1,4 @@
-# One library target per concern; dependencies point one way (doc/design.md):
+# One library target per concern; dependencies point one way (doc/architecture.md):
 # core <- dictionary <- case <- particles/geometry <- ... ; CGAL lives in its own small target.
 # Every folder here with a CMakeLists.txt is a concern (targets may be named before they are
 # defined: CMake resolves links at generate time). Developers may restrict the build with

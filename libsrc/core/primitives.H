@@ -1,7 +1,6 @@
 // packFoam primitive types.
 // scalar is always double: positions and overlaps need it (overlaps ~1e-10 m next to
-// positions ~1e-4 m, doc/physics.md "Precision"). `relScalar` is the type of relative
-// quantities that PACKFOAM_SINGLE may shorten, and only where its error was measured.
+// positions ~1e-4 m, doc/physics.md "Precision").
 #pragma once
 
 #include <Eigen/Core>
@@ -23,12 +22,6 @@ namespace packFoam
 using scalar = double;
 using label = std::int64_t;
 using vector = Eigen::Matrix<double, 3, 1>;
-
-#ifdef PACKFOAM_SINGLE
-using relScalar = float;
-#else
-using relScalar = double;
-#endif
 
 constexpr scalar pi = 3.14159265358979323846;
 
