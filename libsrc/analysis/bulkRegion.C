@@ -1,6 +1,9 @@
 #include "bulkRegion.H"
+#include "dictionary.H"
 #include "error.H"
 #include "solidFraction.H"
+
+#include <cstdio>
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +68,34 @@ void PackingDensity::compute(const ParticleCloud& c, const Box& box, const AxisA
     solid_ = solidVolumeInRegion(box, region, c.position(), c.radius());
     volume_ = region.volume();
     phi_ = solid_ / volume_;
+}
+
+BulkRegionSettings readRegionSettings(const Dictionary& d)
+{
+    BulkRegionSettings s;
+    s.wallOffset = d.getDimensionedOrDefault<scalar>("wallOffset", dimLength, 5e-6);
+    s.topOffset = d.getDimensionedOrDefault<scalar>("topOffset", dimLength, -1);
+    s.surfaceQuantile = d.getOrDefault<scalar>("surfaceQuantile", 1);
+    if (!(s.surfaceQuantile > 0 && s.surfaceQuantile <= 1)) d.fail("surfaceQuantile", "surfaceQuantile must lie in (0, 1]");
+    if (s.wallOffset < 0) d.fail("wallOffset", "wallOffset must be >= 0");
+    if (const Dictionary* r = d.findDict("region"))
+    {
+        s.fixed = true;
+        s.region.min = r->getDimensioned<vector>("min", dimLength);
+        s.region.max = r->getDimensioned<vector>("max", dimLength);
+        if (s.region.empty()) r->fail("max", "the region is empty (max must exceed min on every axis)");
+    }
+    return s;
+}
+
+std::string describeRegion(const BulkRegionSettings& s)
+{
+    if (s.fixed) return "fixed region " + s.region.str();
+    char b[256];
+    std::snprintf(b, sizeof b, "bulk region: box inset %g m from the walls, top %g m below the pile surface "
+                               "(quantile %g of the particle tops)",
+                  s.wallOffset, s.topOffset >= 0 ? s.topOffset : s.wallOffset, s.surfaceQuantile);
+    return b;
 }
 
 } // namespace packFoam

@@ -16,8 +16,12 @@
 #include "box.H"
 #include "particleCloud.H"
 
+#include <string>
+
 namespace packFoam
 {
+
+class Dictionary;
 
 struct BulkRegionSettings
 {
@@ -62,5 +66,12 @@ private:
 // The axis gravity points along, and +1 if "up" (-g) is towards max of that axis.
 // FatalError if gravity is zero or not along an axis.
 int gravityAxis(const vector& gravity, int& upSign);
+
+// The bulk-region keys of a dictionary (the function objects packingDensity and coordination,
+// the structure utilities): wallOffset, topOffset, surfaceQuantile, or a fixed region { min; max; }.
+BulkRegionSettings readRegionSettings(const Dictionary& dict);
+
+// One line for a log or a file header: the fixed region, or the bulk rule's settings.
+std::string describeRegion(const BulkRegionSettings& s);
 
 } // namespace packFoam

@@ -11,9 +11,7 @@ namespace
 
 NeighbourList contactList(const ParticleCloud& c, const Box& box)
 {
-    scalar rmin = 0;
-    for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
-    NeighbourList list(0.01 * rmin, 1.0, false);
+    NeighbourList list(0.01 * smallestRadius(c), 1.0, false);
     list.build(c, box);
     return list;
 }
@@ -22,16 +20,10 @@ NeighbourList contactList(const ParticleCloud& c, const Box& box)
 template<class F>
 void forContacts(const ParticleCloud& c, const NeighbourList& list, F f)
 {
-    for (std::size_t i = 0; i < c.size(); ++i)
-        for (int k = list.offset()[i]; k < list.offset()[i + 1]; ++k)
-        {
-            const std::size_t j = std::size_t(list.partner()[std::size_t(k)]);
-            vector d = c.position()[i] - c.position()[j];
-            if (list.hasShift()) d -= list.shift()[std::size_t(k)];
-            const scalar s = c.radius()[i] + c.radius()[j];
-            const scalar r2 = d.squaredNorm();
-            if (r2 < s * s) f(i, j, s - std::sqrt(r2));
-        }
+    forEachListedPair(c, list, [&](std::size_t i, std::size_t j, std::size_t, const vector&, scalar r2) {
+        const scalar s = c.radius()[i] + c.radius()[j];
+        if (r2 < s * s) f(i, j, s - std::sqrt(r2));
+    });
 }
 
 } // namespace
@@ -115,18 +107,6 @@ void CohesionRatio::compute(const ParticleCloud& c, const vector& gravity, const
         zeta_ = sumF / sumW;
         zetaSum_ = sumM / sumW;
     }
-}
-
-void CohesionRatio::compute(const ParticleCloud& c, const Box& box, const vector& gravity, const LennardJonesGap& model,
-                            const CohesionTable& table)
-{
-    scalar rmin = 0;
-    for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
-    NeighbourList list(0.01 * rmin, model.cutoff, false);
-    list.build(c, box);
-    CohesionField field;
-    computeCohesionForces(model, table, c, list, box, gravity, 1, field);
-    compute(c, gravity, field);
 }
 
 void ContactAnalysis::compute(const ParticleCloud& c, const Box& box, const NeighbourList& list)

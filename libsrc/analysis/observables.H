@@ -18,7 +18,7 @@
 #pragma once
 
 #include "box.H"
-#include "cohesionForces.H"
+#include "cohesionField.H"
 #include "neighbourList.H"
 #include "particleCloud.H"
 
@@ -70,11 +70,9 @@ private:
 class CohesionRatio
 {
 public:
-    // From the solver's per-particle cohesion field.
+    // From a per-particle cohesion field (the solver's, or one evaluated after the fact by
+    // the solver's cohesion pass: functionObject.H's CohesionEvaluator).
     void compute(const ParticleCloud& c, const vector& gravity, const CohesionField& field);
-    // Evaluates the field itself (its own cohesion list).
-    void compute(const ParticleCloud& c, const Box& box, const vector& gravity, const LennardJonesGap& model,
-                 const CohesionTable& table);
 
     scalar zeta() const { return zeta_; }
     scalar zetaPairSum() const { return zetaSum_; }

@@ -34,10 +34,9 @@ FunctionObjectList selectFunctionObjects(const Dictionary* functions, const std:
 }
 
 int postProcessTimes(const std::filesystem::path& caseDir, const std::vector<TimeDir>& times, FunctionObjectList& list,
-                     const Box& box, const vector& gravity, const InteractionProperties& interactions)
+                     const Box& box, const vector& gravity, const std::vector<scalar>& rho,
+                     const CohesionEvaluator* cohesion)
 {
-    std::vector<scalar> rho;
-    for (const auto& m : interactions.materials()) rho.push_back(m.rho);
     int n = 0;
     for (const TimeDir& t : times)
     {
@@ -48,11 +47,7 @@ int postProcessTimes(const std::filesystem::path& caseDir, const std::vector<Tim
         s.cloud = &state.cloud;
         s.box = &box;
         s.gravity = gravity;
-        if (interactions.hasCohesion())
-        {
-            s.cohesionModel = &interactions.cohesionModel();
-            s.cohesionTable = &interactions.cohesionTable();
-        }
+        s.evaluateCohesion = cohesion;
         s.speciesNames = state.cloud.speciesNames();
         if (n == 0)
         {

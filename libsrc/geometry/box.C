@@ -162,4 +162,11 @@ std::string Box::describe() const
     return os.str();
 }
 
+vector floorPoint(const Box& box, const vector& g)
+{
+    vector p;
+    for (int a = 0; a < 3; ++a) p[a] = g[a] > 0 ? box.max()[a] : box.min()[a];
+    return p;
+}
+
 } // namespace packFoam

@@ -95,4 +95,7 @@ private:
     std::array<FaceType, 6> faces_;
 };
 
+// The corner of the box farthest along g (heights for U_g are measured from it).
+vector floorPoint(const Box& box, const vector& gravity);
+
 } // namespace packFoam

@@ -10,25 +10,6 @@
 namespace packFoam
 {
 
-vector readGravity(const std::filesystem::path& caseDir)
-{
-    const Dictionary d = Dictionary::readFile(caseDir / "constant" / "g");
-    if (d.found("dimensions"))
-    {
-        const Entry& e = d.lookupEntry("dimensions");
-        if (e.tokens.size() != 1 || e.tokens[0].type != Token::Type::dimensions)
-            d.fail("dimensions", "expected a dimension set [0 1 -2 0 0 0 0]");
-        Unit u;
-        try { u = parseUnit(e.tokens[0].text); }
-        catch (const std::invalid_argument& ex) { d.fail("dimensions", ex.what()); }
-        if (u.dimensions != dimAcceleration)
-            d.fail("dimensions", "gravity must have dimensions of acceleration [0 1 -2 0 0 0 0]");
-    }
-    const vector g = d.getDimensioned<vector>("value", dimAcceleration);
-    d.warnUnread();
-    return g;
-}
-
 SpeciesRadii speciesRadii(const ParticleCloud& c)
 {
     const std::size_t n = std::max<std::size_t>(1, c.nSpecies());
@@ -102,13 +83,6 @@ void chooseDeltaT(Time& runTime, const TimeStepAdvice& advice, const SolverContr
         if (controls.timeStepCheckError) throw FatalError(os.str());
         warning(os.str());
     }
-}
-
-vector floorPoint(const Box& box, const vector& g)
-{
-    vector p;
-    for (int a = 0; a < 3; ++a) p[a] = g[a] > 0 ? box.max()[a] : box.min()[a];
-    return p;
 }
 
 } // namespace packFoam

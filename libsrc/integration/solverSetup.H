@@ -1,9 +1,10 @@
 // Small steps of the solver's set-up, shared by packFoam and its tests:
-// gravity from constant/g, species radii from the cloud, the advisor's impact speed,
+// species radii from the cloud, the advisor's impact speed,
 // and the choice of deltaT (auto, or a given value checked against the advisor).
 #pragma once
 
 #include "box.H"
+#include "gravity.H"
 #include "particleCloud.H"
 #include "solverControls.H"
 #include "timeStepAdvisor.H"
@@ -14,10 +15,6 @@ namespace packFoam
 {
 
 class Time;
-
-// constant/g: `value (0 0 -9.81);` with optional `dimensions [0 1 -2 0 0 0 0];` (OpenFOAM's
-// uniformDimensionedVectorField) or unit words on the value.
-vector readGravity(const std::filesystem::path& caseDir);
 
 struct SpeciesRadii
 {
@@ -34,8 +31,5 @@ scalar expectedImpactSpeed(const SolverControls& controls, const ParticleCloud& 
 // deltaT auto: the advisor's value. A given deltaT above it: FatalError (timeStepCheck
 // error, the default) or a warning (timeStepCheck warn).
 void chooseDeltaT(Time& runTime, const TimeStepAdvice& advice, const SolverControls& controls);
-
-// The corner of the box farthest along g (heights for U_g are measured from it).
-vector floorPoint(const Box& box, const vector& gravity);
 
 } // namespace packFoam

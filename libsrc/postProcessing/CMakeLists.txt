@@ -3,5 +3,5 @@
 # and per-particle results written to the time directory and the VTK snapshot.
 add_library(packFoamPostProcessing postCase.C postTable.C postOptions.C)
 target_include_directories(packFoamPostProcessing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(packFoamPostProcessing PUBLIC packFoamIntegration packFoamAnalysis packFoamCase packFoamIO
+target_link_libraries(packFoamPostProcessing PUBLIC packFoamAnalysis packFoamCase packFoamIO
                       packFoamGeometry packFoamParticles packFoamDictionary)

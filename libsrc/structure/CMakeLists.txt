@@ -12,5 +12,4 @@ target_link_libraries(packFoamStructure PUBLIC packFoamNeighbours packFoamGeomet
 # The case side shared by postRDF and postG6: realizations (-cases), times, bulk regions.
 add_library(packFoamStructureCase realizations.C)
 target_include_directories(packFoamStructureCase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(packFoamStructureCase PUBLIC packFoamStructure packFoamPostProcessing packFoamFunctionObjects
-  packFoamAnalysis packFoamIntegration)
+target_link_libraries(packFoamStructureCase PUBLIC packFoamStructure packFoamPostProcessing packFoamAnalysis packFoamCase)

@@ -1,11 +1,11 @@
 #include "realizations.H"
 #include "dictionary.H"
 #include "error.H"
-#include "functionObjects.H"
+#include "bulkRegion.H"
 #include "cloudCheck.H"
 #include "lagrangianIO.H"
 #include "postOptions.H"
-#include "solverSetup.H"
+#include "gravity.H"
 
 #include <limits>
 #include <sstream>

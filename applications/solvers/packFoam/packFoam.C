@@ -6,6 +6,7 @@
 #include "argList.H"
 #include "box.H"
 #include "caseLock.H"
+#include "cohesionForces.H"
 #include "cloudCheck.H"
 #include "initialState.H"
 #include "stopSignals.H"
@@ -62,7 +63,13 @@ int main(int argc, char* argv[])
             FunctionObjectList list =
                 selectFunctionObjects(runTime.controlDict().findDict("functions"), args.getOrDefault("func", ""));
             const std::vector<TimeDir> times = selectTimes(args);
-            const int n = postProcessTimes(caseDir, times, list, box, gravity, interactions);
+            // Cohesion after the fact: the solver's pass, handed to the function objects (they
+            // hold no kernel).
+            const CohesionEvaluator cohesion = [&](const ParticleCloud& c, const Box& b, const vector& g, CohesionField& f) {
+                evaluateCohesionField(interactions.cohesionModel(), interactions.cohesionTable(), c, b, g, f);
+            };
+            const int n = postProcessTimes(caseDir, times, list, box, gravity, rho,
+                                           interactions.hasCohesion() ? &cohesion : nullptr);
             Info() << "-postProcess: " << list.size() << " function object(s) over " << n << " time(s)\n";
             printEnd();
             return 0;

@@ -2,7 +2,7 @@
 # postVoronoiLib holds the recipe (settings, one time, the files) so the unit tests run it.
 add_library(postVoronoiLib STATIC postVoronoiCase.C)
 target_include_directories(postVoronoiLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(postVoronoiLib PUBLIC packFoamVoronoi packFoamPostProcessing packFoamFunctionObjects
+target_link_libraries(postVoronoiLib PUBLIC packFoamVoronoi packFoamPostProcessing packFoamAnalysis
   packFoamStructure)
 
 add_executable(postVoronoi postVoronoi.C)

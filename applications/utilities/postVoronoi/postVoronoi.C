@@ -10,7 +10,7 @@
 #include "postCase.H"
 #include "postOptions.H"
 #include "postVoronoiCase.H"
-#include "solverSetup.H"
+#include "gravity.H"
 
 #include <filesystem>
 #include <optional>

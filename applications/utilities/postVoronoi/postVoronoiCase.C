@@ -2,7 +2,7 @@
 
 #include "dictionary.H"
 #include "error.H"
-#include "functionObjects.H"
+#include "bulkRegion.H"
 #include "messageStream.H"
 #include "postOptions.H"
 #include "postTable.H"

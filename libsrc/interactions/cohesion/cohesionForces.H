@@ -172,4 +172,14 @@ inline CohesionStatistics computeCohesionForces(const LennardJonesGap& lj, const
     return s;
 }
 
+// The cohesion field of a state evaluated from scratch (after the fact: packFoam -postProcess):
+// its own cohesion list (skin 0.01 x the smallest radius), one thread.
+inline void evaluateCohesionField(const LennardJonesGap& lj, const CohesionTable& table, const ParticleCloud& c,
+                                  const Box& box, const vector& gravity, CohesionField& field)
+{
+    NeighbourList pairs(0.01 * smallestRadius(c), lj.cutoff, false);
+    pairs.build(c, box);
+    computeCohesionForces(lj, table, c, pairs, box, gravity, 1, field);
+}
+
 } // namespace packFoam

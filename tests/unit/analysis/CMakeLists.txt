@@ -1,3 +1,3 @@
 packfoam_add_unit_test(testAnalysis
   SOURCES testAnalysis.C
-  LIBS packFoamAnalysis)
+  LIBS packFoamAnalysis packFoamInteractions)

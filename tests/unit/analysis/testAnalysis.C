@@ -3,6 +3,7 @@
 // the bulk region of a box and a pile; a simple cubic lattice (z = 6 inside, 4.8 over a
 // 5x5x5 block, species checkerboard: all contacts unlike); zeta of a pair in the gap and
 // a lone sphere; K, K_rot and U_g of one sphere.
+#include "cohesionForces.H"
 #include "bulkRegion.H"
 #include "observables.H"
 
@@ -116,8 +117,11 @@ TEST(Analysis, CohesionRatioOfAPairAndALoneSphere)
     t.nTypes = 1;
     t.pair.assign(1, CohesionCoefficients{eps, 0, false});
     t.wall = t.pair;
+    // The field from the solver's cohesion pass (the observer takes it, as at run time).
+    CohesionField field;
+    evaluateCohesionField(lj, t, c, box, vector(0, 0, -g), field);
     CohesionRatio z;
-    z.compute(c, box, vector(0, 0, -g), lj, t);
+    z.compute(c, vector(0, 0, -g), field);
     // By hand: F = 24 eps/sigma [2 (sigma/r)^13 - (sigma/r)^7] at r = 1.2 (2R).
     const scalar sigma = 4 * um / std::pow(2.0, 1.0 / 6.0), r = 4.8 * um;
     const scalar F = std::abs(24 * eps / sigma * (2 * std::pow(sigma / r, 13) - std::pow(sigma / r, 7)));

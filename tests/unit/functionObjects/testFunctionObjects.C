@@ -4,11 +4,14 @@
 // from the solver's own lists and cohesion field (run time) equal those the objects compute
 // by themselves (after the fact).
 #include "functionObjects.H"
+#include "cohesionForces.H"
+#include "interactionProperties.H"
 #include "postProcessTimes.H"
 #include "stateIO.H"
 #include "dictionary.H"
 #include "scene.H"
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -84,14 +87,17 @@ struct Pile
         s.speciesNames = cloud.speciesNames();
         return s;
     }
+    const CohesionEvaluator evaluateCohesion = [this](const ParticleCloud& c, const Box& b, const vector& gr,
+                                                      CohesionField& f) {
+        evaluateCohesionField(cohesion.model, cohesion.table, c, b, gr, f);
+    };
     FunctionObjectState afterTheFactState() const
     {
         FunctionObjectState s;
         s.cloud = &cloud;
         s.box = &box;
         s.gravity = g;
-        s.cohesionModel = &cohesion.model;
-        s.cohesionTable = &cohesion.table;
+        s.evaluateCohesion = &evaluateCohesion;
         s.speciesNames = cloud.speciesNames();
         return s;
     }
@@ -178,6 +184,28 @@ TEST(FunctionObjects, RunTimeAndAfterTheFactValuesAgree)
     EXPECT_GT(zeta->values(pile.runTimeState())[0], 0);
 }
 
+// The table is the one list of types: every row constructs an object that answers to its
+// row's name (a row pointing at the wrong class, or a name listed twice, fails here).
+TEST(FunctionObjects, EveryListedTypeConstructsAsItself)
+{
+    ASSERT_FALSE(functionObjectTable().empty());
+    std::vector<std::string> seen;
+    for (const auto& row : functionObjectTable())
+    {
+        const Dictionary d = Dictionary::parse(std::string("type ") + row.name + "; writeInterval 2;");
+        const auto fo = newFunctionObject("probe", d);
+        EXPECT_EQ(fo->type(), row.name);
+        EXPECT_EQ(fo->name(), "probe");
+        EXPECT_FALSE(fo->description().empty()) << row.name;
+        EXPECT_EQ(std::count(seen.begin(), seen.end(), row.name), 0) << row.name << " listed twice";
+        seen.push_back(row.name);
+    }
+    EXPECT_EQ(functionObjectTypes(), seen);
+    // The types doc/functionObjects.md documents are all there.
+    for (const char* t : {"packingDensity", "coordination", "energy", "cohesionRatio", "contactStatistics", "settleControl"})
+        EXPECT_EQ(std::count(seen.begin(), seen.end(), t), 1) << t;
+}
+
 TEST(FunctionObjects, UnknownTypeIsAnError)
 {
     const Dictionary d = Dictionary::parse("functions { x { type rdf; } }");
@@ -198,7 +226,12 @@ TEST(FunctionObjects, PostProcessOverTimeDirectoriesMatchesRunTime)
         "cohesion { type lennardJonesGap; lennardJonesGapCoeffs { bondNumber 0.5; } }");
     const InteractionProperties props(pp, ip, {"large", "small"}, {3e-6, 2e-6}, {3e-6, 2e-6});
     FunctionObjectList all = selectFunctionObjects(d.findDict("functions"), "");
-    EXPECT_EQ(postProcessTimes(caseDir, {{"4e-07", 4e-7}}, all, pile.box, pile.g, props), 1);
+    std::vector<scalar> density;
+    for (const auto& m : props.materials()) density.push_back(m.rho);
+    const CohesionEvaluator evaluate = [&](const ParticleCloud& c, const Box& b, const vector& gr, CohesionField& f) {
+        evaluateCohesionField(props.cohesionModel(), props.cohesionTable(), c, b, gr, f);
+    };
+    EXPECT_EQ(postProcessTimes(caseDir, {{"4e-07", 4e-7}}, all, pile.box, pile.g, density, &evaluate), 1);
     for (const std::string name : {"phi", "z", "energy", "zeta", "contacts"})
     {
         const auto l = lines(caseDir / "postProcessing" / name / "4e-07" / (name + "_postProcess.dat"));
