@@ -19,6 +19,7 @@
 #include "cellGrid.H"
 #include "cohesionForces.H"
 #include "contactForces.H"
+#include "flatCoefficients.H"
 #include "velocityVerlet.H"
 
 #include <algorithm>
@@ -46,11 +47,12 @@ template<class Model>
 class Stepper
 {
 public:
-    Stepper(Model model, CoefficientTable coeffs, const Box& box, const vector& gravity,
-            StepperSettings settings, const ParticleCloud& cloud, const CohesionSetup* cohesion = nullptr)
+    using Table = typename Model::Table;
+
+    Stepper(Model model, Table coeffs, const Box& box, const vector& gravity, StepperSettings settings,
+            const ParticleCloud& cloud, const CohesionSetup* cohesion = nullptr)
     : model_(model), coeffs_(std::move(coeffs)), box_(box), gravity_(gravity), settings_(settings),
-      list_(chooseSkin(settings, cloud), 1.0, !std::is_same<decltype(model.tangential), NoTangential>::value),
-      walls_(box)
+      list_(chooseSkin(settings, cloud), 1.0, Model::needsHistory), walls_(box)
     {
         walls_.resize(cloud.size());
         if (cohesion)
@@ -61,6 +63,12 @@ public:
             cohesionList_ = std::make_unique<NeighbourList>(chooseSkin(cs, cloud), cohesion->model.cutoff, false);
         }
     }
+
+    // Flat Hertz-Mindlin coefficients (flatCoefficients.H), for callers that have them.
+    Stepper(Model model, const CoefficientTable& flat, const Box& box, const vector& gravity,
+            StepperSettings settings, const ParticleCloud& cloud, const CohesionSetup* cohesion = nullptr)
+    : Stepper(model, fromFlat<Model>(flat), box, gravity, settings, cloud, cohesion)
+    {}
 
     static constexpr bool rotation = Model::hasTorque;
 
@@ -122,7 +130,7 @@ public:
     WallContacts& walls() { return walls_; }
     const ContactStatistics& lastStatistics() const { return last_; }
     label stepIndex() const { return stepIndex_; }
-    const CoefficientTable& coefficients() const { return coeffs_; }
+    const Table& coefficients() const { return coeffs_; }
     bool hasCohesion() const { return bool(cohesion_); }
     // The cohesion list (nullptr without cohesion) and the last evaluated cohesion field:
     // per-particle net F_LJ and sum of |F_pair| (current positions when k = 1).
@@ -152,9 +160,7 @@ private:
     static scalar chooseSkin(const StepperSettings& s, const ParticleCloud& c)
     {
         if (s.skin > 0) return s.skin;
-        scalar rmin = 0;
-        for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
-        return 0.2 * rmin; // 0.1 x the smallest diameter
+        return 0.2 * smallestRadius(c); // 0.1 x the smallest diameter
     }
 
     bool strayed(const ParticleCloud& c) const
@@ -211,7 +217,7 @@ private:
     }
 
     Model model_;
-    CoefficientTable coeffs_;
+    Table coeffs_;
     Box box_;
     vector gravity_;
     StepperSettings settings_;

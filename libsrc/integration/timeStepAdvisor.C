@@ -1,5 +1,5 @@
 #include "timeStepAdvisor.H"
-#include "hertzViscoelastic.H"
+#include "withContactModel.H"
 
 #include <algorithm>
 #include <cmath>
@@ -14,37 +14,36 @@ namespace
 
 scalar mass(const SpeciesProperties& s) { return s.material.rho * 4.0 / 3.0 * pi * std::pow(s.radius, 3); }
 
-struct Limits
-{
-    scalar hertz, damping, rolling;
-};
-
-Limits pairLimits(const PairCoefficients& c, scalar R, scalar m, scalar v, scalar Rmin, scalar inertiaMin,
-                  const TimeStepAdvisorSettings& st)
-{
-    Limits l;
-    l.hertz = HertzViscoelastic::contactTime(c.E, R, m, v) / st.stepsPerContact;
-    const scalar deltaMax = HertzViscoelastic::peakOverlap(c.E, R, m, v);
-    const scalar k = c.E * std::sqrt(R * deltaMax);
-    const scalar omega = std::sqrt(k / m);
-    const scalar zeta = c.gammaN * omega / 2;
-    // 2/omega (sqrt(1 + zeta^2) - zeta), written so it cannot round to 0 at large zeta
-    l.damping = 2 / omega / (std::sqrt(1 + zeta * zeta) + zeta);
-    l.rolling = std::numeric_limits<scalar>::infinity();
-    if (st.viscousRolling && c.rolling > 0)
-    {
-        const scalar Fmax = 2.0 / 3.0 * k * deltaMax;
-        l.rolling = inertiaMin / (c.rolling * Rmin * Fmax);
-    }
-    return l;
-}
-
 } // namespace
+
+TimeStepAdvice adviseTimeStep(const InteractionProperties& ip, bool walls, scalar impactSpeed,
+                              const TimeStepAdvisorSettings& st)
+{
+    return withContactModel(ip, [&](const auto& model, const auto& table) {
+        return adviseTimeStep(ip.species(), model, table, walls, impactSpeed, st);
+    });
+}
 
 TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, const CoefficientTable& coeffs,
                               bool walls, scalar impactSpeed, const TimeStepAdvisorSettings& st)
 {
+    if (st.viscousRolling)
+    {
+        using Model = ContactModel<HertzViscoelastic, NoTangential, ViscousRolling>;
+        const Model::Table t = fromFlat<Model>(coeffs);
+        return adviseTimeStep(species, Model(), t, walls, impactSpeed, st);
+    }
+    using Model = ContactModel<HertzViscoelastic, NoTangential, NoRolling>;
+    const Model::Table t = fromFlat<Model>(coeffs);
+    return adviseTimeStep(species, Model(), t, walls, impactSpeed, st);
+}
+
+TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, const PairLimitsOf& limits,
+                              const std::string& contactLabel, bool walls, scalar impactSpeed,
+                              const TimeStepAdvisorSettings& st)
+{
     TimeStepAdvice a;
+    a.contactLabel = contactLabel;
     const scalar inf = std::numeric_limits<scalar>::infinity();
     a.rayleigh = a.hertz = a.damping = a.rolling = a.cohesion = inf;
     std::string rayleighWho, hertzWho, dampingWho, rollingWho, cohesionWho;
@@ -68,10 +67,11 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
         a.cohesionSpeed = std::max(a.cohesionSpeed, gained);
         return std::sqrt(v * v + gained * gained);
     };
-    auto consider = [&](const PairCoefficients& c, scalar R, scalar m, scalar Rmin, scalar Imin, const std::string& who,
+    auto consider = [&](int i, int j, scalar R, scalar m, scalar Rmin, scalar Imin, const std::string& who,
                         scalar vPair) {
-        const Limits l = pairLimits(c, R, m, vPair, Rmin, Imin, st);
-        if (l.hertz < a.hertz) { a.hertz = l.hertz; hertzWho = who; }
+        const PairLimits l = limits(i, j, R, m, vPair, Rmin, Imin);
+        const scalar contact = l.contactTime / st.stepsPerContact;
+        if (contact < a.hertz) { a.hertz = contact; hertzWho = who; }
         if (l.damping < a.damping) { a.damping = l.damping; dampingWho = who; }
         if (l.rolling < a.rolling) { a.rolling = l.rolling; rollingWho = who; }
     };
@@ -86,19 +86,19 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
             const scalar mEff = mi * mj / (mi + mj);
             const scalar vPair = cohesionSpeed(st.cohesion ? &st.cohesionTable.between(int(i), int(j)) : nullptr, Ri + Rj,
                                                mEff, std::min(mi, mj), who);
-            consider(coeffs.between(int(i), int(j)), Ri * Rj / (Ri + Rj), mEff, std::min(Ri, Rj), Imin, who, vPair);
+            consider(int(i), int(j), Ri * Rj / (Ri + Rj), mEff, std::min(Ri, Rj), Imin, who, vPair);
         }
         if (walls)
         {
             const std::string who = species[i].name + "-wall";
             const bool wallCohesion = st.cohesion && st.cohesionModel.walls;
             const scalar vWall = cohesionSpeed(wallCohesion ? &st.cohesionTable.withWall(int(i)) : nullptr, 2 * Ri, mi, mi, who);
-            consider(coeffs.withWall(int(i)), Ri, mi, Ri, 0.4 * mi * Ri * Ri, who, vWall);
+            consider(int(i), -1, Ri, mi, Ri, 0.4 * mi * Ri * Ri, who, vWall);
         }
     }
     a.dtMax = std::min({a.rayleigh, a.hertz, a.damping, a.rolling, a.cohesion});
     if (a.dtMax == a.rayleigh) a.limitedBy = "the Rayleigh time of " + rayleighWho;
-    else if (a.dtMax == a.hertz) a.limitedBy = "the Hertz contact time of " + hertzWho + " pairs";
+    else if (a.dtMax == a.hertz) a.limitedBy = "the " + contactLabel + " contact time of " + hertzWho + " pairs";
     else if (a.dtMax == a.damping) a.limitedBy = "the normal damping of " + dampingWho + " pairs";
     else if (a.dtMax == a.rolling) a.limitedBy = "the viscous rolling resistance of " + rollingWho + " pairs";
     else a.limitedBy = "the cohesion well of " + cohesionWho + " pairs";
@@ -110,7 +110,7 @@ std::string TimeStepAdvice::report() const
     std::ostringstream os;
     os.precision(4);
     os << "Time-step advisor: dt <= " << dtMax << " s, set by " << limitedBy << "\n"
-       << "    Rayleigh " << rayleigh << " s, Hertz contact " << hertz << " s, damping " << damping << " s";
+       << "    Rayleigh " << rayleigh << " s, " << contactLabel << " contact " << hertz << " s, damping " << damping << " s";
     if (std::isfinite(rolling)) os << ", rolling " << rolling << " s";
     if (std::isfinite(cohesion))
         os << ", cohesion well " << cohesion << " s (speed gained in the well up to " << cohesionSpeed << " m/s)";

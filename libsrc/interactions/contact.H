@@ -63,14 +63,4 @@ struct ContactResult
     bool sliding = false;
 };
 
-// Coefficients of one species pair (or species-wall), precomputed at start-up.
-struct PairCoefficients
-{
-    scalar E = 0;              // pair elastic modulus (Eq 7, see material.H)       [Pa]
-    scalar gammaN = 0;         // normal dissipative constant (Eq 3)                 [s]
-    scalar mu = 0;             // Coulomb friction coefficient gammaT (Eq 5)         [-]
-    scalar deltaMaxFactor = 0; // mu (2 - xi) / (2 (1 - xi)) (Eq 8)                  [-]
-    scalar rolling = 0;        // muR [-] (constantTorque) or gammaR [s] (viscous)
-};
-
 } // namespace packFoam

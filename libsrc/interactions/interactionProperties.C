@@ -21,8 +21,6 @@ const Dictionary* pairOverride(const Dictionary* pairs, const std::string& a, co
     return pairs->findDict(b + "-" + a);
 }
 
-std::string typeName(const Dictionary& d) { return d.get<std::string>("type"); }
-
 } // namespace
 
 InteractionProperties::InteractionProperties(const Dictionary& pp, const Dictionary& ip,
@@ -48,18 +46,6 @@ InteractionProperties::InteractionProperties(const Dictionary& pp, const Diction
     tangential_ = selectModel<TangentialModel>(tangentialDict);
     rolling_ = selectModel<RollingModel>(rollingDict);
 
-    const Dictionary& nc = coeffsOf(normalDict, typeName(normalDict));
-    std::get<HertzViscoelastic>(normal_).noAttraction = nc.getOrDefault<bool>("noAttraction", true);
-    const bool haveTangential = !std::holds_alternative<NoTangential>(tangential_);
-    const bool haveRolling = !std::holds_alternative<NoRolling>(rolling_);
-    const Dictionary& tc = coeffsOf(tangentialDict, typeName(tangentialDict));
-    const Dictionary& rc = coeffsOf(rollingDict, typeName(rollingDict));
-    const scalar muDefault = haveTangential ? tc.get<scalar>("mu") : 0;
-    scalar rollingDefault = 0;
-    if (std::holds_alternative<ConstantTorqueRolling>(rolling_)) rollingDefault = rc.get<scalar>("muR");
-    if (std::holds_alternative<ViscousRolling>(rolling_)) rollingDefault = rc.getDimensioned<scalar>("gammaR", dimTime);
-    const std::string rollingKey = std::holds_alternative<ViscousRolling>(rolling_) ? "gammaR" : "muR";
-
     const Dictionary* wallDict = ip.findDict("walls");
     const Dictionary* pairs = ip.findDict("pairs");
     const bool haveWallMaterial = wallDict && (wallDict->found("Y") || wallDict->found("nu"));
@@ -75,110 +61,11 @@ InteractionProperties::InteractionProperties(const Dictionary& pp, const Diction
             wallDict->fail("nu", "the walls' Poisson ratio must lie in (-1, 0.5)");
     }
 
-    auto mass = [&](int s) { return materials_[std::size_t(s)].rho * 4.0 / 3.0 * pi * std::pow(meanRadius[std::size_t(s)], 3); };
-
-    // gammaN is a material constant (Brilliantov et al.'s A): given directly, or derived on
-    // one reference pair from a restitution target (e at a speed, or the Schwager-Poeschel
-    // beta), then used for every pair; a pair override may set its own.
-    auto gammaNFrom = [&](const Dictionary& source, const std::string& who) -> scalar {
-        if (source.found("gammaN")) return source.getDimensioned<scalar>("gammaN", dimTime);
-        const Dictionary* r = source.findDict("restitution");
-        if (!r) source.fail("gammaN", "give the normal damping as gammaN [s] or as restitution { e 0.9; speed 0.06 [m/s]; } "
-                                      "or restitution { beta 0.12; } (on a reference pair, default the first species with itself)");
-        int a = 0, b = 0;
-        if (r->found("pair"))
-        {
-            const auto pr = r->get<std::vector<std::string>>("pair");
-            auto index = [&](const std::string& nm) {
-                if (nm == "wall") return -1;
-                for (int k = 0; k < n; ++k) if (names[std::size_t(k)] == nm) return k;
-                r->fail("pair", "unknown species '" + nm + "' in the reference pair");
-            };
-            if (pr.size() != 2) r->fail("pair", "expected two species, e.g. (large large) or (small wall)");
-            a = index(pr[0]);
-            b = index(pr[1]);
-            if (a < 0) std::swap(a, b);
-            if (a < 0) r->fail("pair", "a reference pair needs at least one species");
-        }
-        const Material& ma = materials_[std::size_t(a)];
-        const scalar Ra = meanRadius[std::size_t(a)], mA = mass(a);
-        const bool withWall = b < 0;
-        const Material& mb = withWall ? (haveWallMaterial ? wallMaterial : ma) : materials_[std::size_t(b)];
-        const scalar Rb = withWall ? 0 : meanRadius[std::size_t(b)], mB = withWall ? 0 : mass(b);
-        const scalar E = pairModulus(ma, mb);
-        const scalar R = withWall ? Ra : Ra * Rb / (Ra + Rb);
-        const scalar m = withWall ? mA : mA * mB / (mA + mB);
-        const std::string refName = names[std::size_t(a)] + "-" + (withWall ? std::string("wall") : names[std::size_t(b)]);
-        scalar g = 0;
-        std::ostringstream os;
-        os.precision(5);
-        if (r->found("beta"))
-        {
-            const scalar beta = r->get<scalar>("beta");
-            if (!(beta >= 0)) r->fail("beta", "beta must be >= 0");
-            g = gammaNFromBeta(beta, E, R, m);
-            os << "gammaN" << who << " = " << g << " s from beta = " << beta << " s^(1/5) m^(-1/5) on the " << refName << " pair";
-        }
-        else
-        {
-            const scalar e = r->get<scalar>("e");
-            const scalar v = r->getDimensioned<scalar>("speed", dimVelocity);
-            if (!(e > 0 && e <= 1)) r->fail("e", "restitution e must lie in (0, 1]");
-            if (!(v > 0)) r->fail("speed", "the reference speed must be positive");
-            g = e >= 1 ? 0 : gammaNForRestitution(e, v, E, R, m, std::get<HertzViscoelastic>(normal_).noAttraction);
-            os << "gammaN" << who << " = " << g << " s from e = " << e << " at " << v << " m/s on the " << refName << " pair";
-        }
-        notes_.push_back(os.str());
-        return g;
-    };
-    const scalar gammaNDefault = gammaNFrom(nc, "");
-    auto gammaNFor = [&](const Dictionary* over, const std::string& who) -> scalar {
-        if (over && (over->found("gammaN") || over->found("restitution"))) return gammaNFrom(*over, " of " + who);
-        return gammaNDefault;
-    };
-
-    auto fill = [&](PairCoefficients& c, const Material& a, const Material& b, const Dictionary* over, scalar R,
-                    scalar m, const std::string& who) {
-        c.E = pairModulus(a, b);
-        c.gammaN = gammaNFor(over, who);
-        (void)R;
-        (void)m;
-        c.mu = over ? over->getOrDefault<scalar>("mu", muDefault) : muDefault;
-        c.deltaMaxFactor = deltaMaxFactor(c.mu, pairPoisson(a, b));
-        c.rolling = over ? over->getOrDefault<scalar>(rollingKey, rollingDefault) : rollingDefault;
-        // Coulomb friction and rolling resistance: refused where read, not later as an
-        // "instability" (a negative mu would silently turn friction off).
-        if (haveTangential && !(c.mu >= 0 && std::isfinite(c.mu)))
-            (over && over->found("mu") ? *over : tc).fail("mu", "the friction coefficient mu must be >= 0 and finite");
-        if (haveRolling && rollingKey == "muR" && !(c.rolling >= 0 && c.rolling <= 1))
-            (over && over->found("muR") ? *over : rc)
-                .fail("muR", "the rolling friction coefficient muR must lie in [0, 1] (a rolling torque muR R F_n "
-                             "above R F_n would exceed the sliding limit of any mu <= 1)");
-        if (haveRolling && rollingKey == "gammaR" && !(c.rolling >= 0 && std::isfinite(c.rolling)))
-            (over && over->found("gammaR") ? *over : rc).fail("gammaR", "the viscous rolling coefficient gammaR must be >= 0 and finite");
-        if (!haveTangential) c.mu = c.deltaMaxFactor = 0;
-        if (!haveRolling) c.rolling = 0;
-        if (c.gammaN < 0) (over ? *over : nc).fail("gammaN", "gammaN must be >= 0");
-    };
-
-    table_.nTypes = n;
-    table_.pair.resize(std::size_t(n * n));
-    table_.wall.resize(std::size_t(n));
-    for (int i = 0; i < n; ++i)
-    {
-        for (int j = i; j < n; ++j)
-        {
-            const scalar Ri = meanRadius[std::size_t(i)], Rj = meanRadius[std::size_t(j)];
-            const scalar mi = mass(i), mj = mass(j);
-            PairCoefficients c;
-            fill(c, materials_[std::size_t(i)], materials_[std::size_t(j)], pairOverride(pairs, names[std::size_t(i)], names[std::size_t(j)]),
-                 Ri * Rj / (Ri + Rj), mi * mj / (mi + mj), names[std::size_t(i)] + "-" + names[std::size_t(j)]);
-            table_.pair[std::size_t(i * n + j)] = table_.pair[std::size_t(j * n + i)] = c;
-        }
-        const Material& w = haveWallMaterial ? wallMaterial : materials_[std::size_t(i)];
-        fill(table_.wall[std::size_t(i)], materials_[std::size_t(i)], w, pairOverride(pairs, names[std::size_t(i)], "wall"),
-             meanRadius[std::size_t(i)], mass(i), names[std::size_t(i)] + "-wall");
-    }
+    // Each sub-model reads its <type>Coeffs and mixes its parameters per pair (subModel.H).
+    const ContactPairs contactPairs(names, materials_, meanRadius, haveWallMaterial ? &wallMaterial : nullptr, pairs);
+    normalTable_ = readModel(normal_, normalDict, contactPairs, notes_);
+    tangentialTable_ = readModel(tangential_, tangentialDict, contactPairs, notes_);
+    rollingTable_ = readModel(rolling_, rollingDict, contactPairs, notes_);
 
     // -- Cohesion (optional) --------------------------------------------------------------
     cohesion_ = NoCohesion();
@@ -258,6 +145,40 @@ InteractionProperties InteractionProperties::read(const std::filesystem::path& c
     return p;
 }
 
+CoefficientTable InteractionProperties::coefficients() const
+{
+    const int n = int(names_.size());
+    CoefficientTable f = CoefficientTable::uniform(n, PairCoefficients());
+    auto fill = [&](const auto& tables, auto&& set) {
+        std::visit(
+            [&](const auto& t) {
+                for (std::size_t k = 0; k < t.pair.size(); ++k) set(f.pair[k], t.pair[k]);
+                for (std::size_t k = 0; k < t.wall.size(); ++k) set(f.wall[k], t.wall[k]);
+            },
+            tables);
+    };
+    fill(normalTable_, [](PairCoefficients& p, const auto& c) {
+        if constexpr (std::is_same<std::decay_t<decltype(c)>, HertzViscoelastic::Coeffs>::value)
+        {
+            p.E = c.E;
+            p.gammaN = c.gammaN;
+        }
+    });
+    fill(tangentialTable_, [](PairCoefficients& p, const auto& c) {
+        if constexpr (std::is_same<std::decay_t<decltype(c)>, MindlinDeresiewicz::Coeffs>::value)
+        {
+            p.mu = c.mu;
+            p.deltaMaxFactor = c.deltaMaxFactor;
+        }
+    });
+    fill(rollingTable_, [](PairCoefficients& p, const auto& c) {
+        using C = std::decay_t<decltype(c)>;
+        if constexpr (std::is_same<C, ConstantTorqueRolling::Coeffs>::value) p.rolling = c.muR;
+        if constexpr (std::is_same<C, ViscousRolling::Coeffs>::value) p.rolling = c.gammaR;
+    });
+    return f;
+}
+
 std::vector<SpeciesProperties> InteractionProperties::species() const
 {
     std::vector<SpeciesProperties> s;
@@ -272,17 +193,29 @@ std::string InteractionProperties::describe() const
     os << "Contact models: normal " << std::visit([](auto m) { return std::string(m.typeName); }, normal_)
        << ", tangential " << std::visit([](auto m) { return std::string(m.typeName); }, tangential_)
        << ", rolling " << std::visit([](auto m) { return std::string(m.typeName); }, rolling_) << "\n";
-    for (int i = 0; i < table_.nTypes; ++i)
+    const int n = int(names_.size());
+    auto line = [&](int i, int j) {
+        const std::string who = names_[std::size_t(i)] + "-" + (j < 0 ? std::string("wall") : names_[std::size_t(j)]);
+        std::string parts;
+        auto add = [&](const auto& model, const auto& tables) {
+            std::visit(
+                [&](const auto& m) {
+                    using Table = TypePairTable<typename std::decay_t<decltype(m)>::Coeffs>;
+                    const Table& t = std::get<Table>(tables);
+                    const std::string d = m.describe(j < 0 ? t.withWall(i) : t.between(i, j));
+                    if (!d.empty()) parts += (parts.empty() ? "" : ", ") + d;
+                },
+                model);
+        };
+        add(normal_, normalTable_);
+        add(tangential_, tangentialTable_);
+        add(rolling_, rollingTable_);
+        os << "    " << who << ": " << parts << "\n";
+    };
+    for (int i = 0; i < n; ++i)
     {
-        for (int j = i; j < table_.nTypes; ++j)
-        {
-            const auto& c = table_.between(i, j);
-            os << "    " << names_[std::size_t(i)] << "-" << names_[std::size_t(j)] << ": E " << c.E << " Pa, gammaN " << c.gammaN
-               << " s, mu " << c.mu << ", rolling " << c.rolling << "\n";
-        }
-        const auto& w = table_.withWall(i);
-        os << "    " << names_[std::size_t(i)] << "-wall: E " << w.E << " Pa, gammaN " << w.gammaN << " s, mu " << w.mu
-           << ", rolling " << w.rolling << "\n";
+        for (int j = i; j < n; ++j) line(i, j);
+        line(i, -1);
     }
     os << cohesionNote_;
     if (hasCohesion())

@@ -25,9 +25,9 @@
 // Units: SI after reading.
 #pragma once
 
-#include "coefficientTable.H"
-#include "pairMaterial.H"
+#include "flatCoefficients.H"
 #include "modelRegistry.H"
+#include "pairMaterial.H"
 
 #include <filesystem>
 #include <string>
@@ -52,7 +52,24 @@ public:
     const NormalModel& normal() const { return normal_; }
     const TangentialModel& tangential() const { return tangential_; }
     const RollingModel& rolling() const { return rolling_; }
-    const CoefficientTable& coefficients() const { return table_; }
+    // Each family's parameter table (the selected model's TypePairTable<Coeffs>).
+    const ModelTables<NormalModel>& normalTable() const { return normalTable_; }
+    const ModelTables<TangentialModel>& tangentialTable() const { return tangentialTable_; }
+    const ModelTables<RollingModel>& rollingTable() const { return rollingTable_; }
+    // The parameter table of Model, the combination selected (withContactModel.H).
+    template<class Model>
+    typename Model::Table contactTable() const
+    {
+        using N = typename Model::NormalModel;
+        using T = typename Model::TangentialModel;
+        using R = typename Model::RollingModel;
+        return Model::combine(std::get<TypePairTable<typename N::Coeffs>>(normalTable_),
+                              std::get<TypePairTable<typename T::Coeffs>>(tangentialTable_),
+                              std::get<TypePairTable<typename R::Coeffs>>(rollingTable_));
+    }
+    // The flat coefficients of the Hertz-Mindlin-rolling models (flatCoefficients.H), for
+    // callers not yet on contactTable; zero where the selected model has no such parameter.
+    CoefficientTable coefficients() const;
     const std::vector<Material>& materials() const { return materials_; }
     const std::vector<std::string>& speciesNames() const { return names_; }
     // For the time-step advisor (smallest radius of each species).
@@ -71,10 +88,12 @@ private:
     NormalModel normal_;
     TangentialModel tangential_;
     RollingModel rolling_;
+    ModelTables<NormalModel> normalTable_;
+    ModelTables<TangentialModel> tangentialTable_;
+    ModelTables<RollingModel> rollingTable_;
     CohesionModel cohesion_;
     CohesionTable cohesionTable_;
     std::string cohesionNote_;
-    CoefficientTable table_;
     std::vector<Material> materials_;
     std::vector<std::string> names_;
     std::vector<scalar> minRadius_;

@@ -1,7 +1,9 @@
 // The registry of contact sub-models: one row per model. Selecting by `type` gives a
-// std::variant; std::visit over the three variants instantiates the pair loop for the
-// chosen combination only (contactForces.H), so `none` costs nothing. Adding a model is
-// its file, its test and one entry in a list below.
+// std::variant; withContactModel.H visits the three variants and instantiates the pair loop
+// for the chosen combination only (contactForces.H), so `none` costs nothing. Each family's
+// parameter tables are a variant of the models' TypePairTable<Coeffs> (ModelTables).
+// Adding a model is its folder (its header and source, subModel.H says what they provide),
+// its test and one entry in a list below.
 #pragma once
 
 #include "contactModel.H"
@@ -9,6 +11,7 @@
 #include "lennardJonesGap.H"
 
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -21,6 +24,49 @@ using RollingModel = std::variant<ConstantTorqueRolling, ViscousRolling, NoRolli
 // Cohesion is not part of the contact-model dispatch: the stepper runs its pass when one is
 // selected (one branch per step), so it adds no instantiations.
 using CohesionModel = std::variant<NoCohesion, LennardJonesGap>;
+
+// The parameter tables of a family: std::variant<TypePairTable<M::Coeffs>...> in the order
+// of the models.
+template<class Variant>
+struct ModelTablesOf;
+template<class... M>
+struct ModelTablesOf<std::variant<M...>>
+{
+    using type = std::variant<TypePairTable<typename M::Coeffs>...>;
+};
+template<class Variant>
+using ModelTables = typename ModelTablesOf<Variant>::type;
+
+// A sub-model's parameters for every species pair and species-wall contact.
+template<class M>
+TypePairTable<typename M::Coeffs> buildTable(const M& model, const ContactPairs& species, Notes& notes)
+{
+    const int n = species.nTypes();
+    TypePairTable<typename M::Coeffs> t;
+    t.nTypes = n;
+    t.pair.resize(std::size_t(n * n));
+    t.wall.resize(std::size_t(n));
+    for (int i = 0; i < n; ++i)
+    {
+        for (int j = i; j < n; ++j)
+            t.pair[std::size_t(i * n + j)] = t.pair[std::size_t(j * n + i)] =
+                model.coefficients(species.between(i, j), species, notes);
+        t.wall[std::size_t(i)] = model.coefficients(species.withWall(i), species, notes);
+    }
+    return t;
+}
+
+// The selected model of a family read from its <type>Coeffs dictionary, and its table.
+template<class Variant>
+ModelTables<Variant> readModel(Variant& model, const Dictionary& modelDict, const ContactPairs& species, Notes& notes)
+{
+    return std::visit(
+        [&](auto& m) -> ModelTables<Variant> {
+            m.read(modelDict.optionalSubDict(std::string(m.typeName) + "Coeffs"), species, notes);
+            return buildTable(m, species, notes);
+        },
+        model);
+}
 
 namespace detail
 {

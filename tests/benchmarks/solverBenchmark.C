@@ -75,6 +75,7 @@
 //       --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include "box.H"
 #include "contactForces.H"
+#include "withContactModel.H"
 #include "dictionary.H"
 #include "error.H"
 #include "fileOps.H"
@@ -166,16 +167,11 @@ void prepare(SolverState& s)
     s.cloud.check();
 }
 
+// f(model, table) with the case's contact models (withContactModel.H).
 template<class F>
 auto withModel(F&& f)
 {
-    const InteractionProperties& ip = *setup.interactions;
-    return std::visit(
-        [&](auto normal, auto tangential, auto rolling) {
-            using Model = ContactModel<decltype(normal), decltype(tangential), decltype(rolling)>;
-            return f(Model{normal, tangential, rolling});
-        },
-        ip.normal(), ip.tangential(), ip.rolling());
+    return withContactModel(*setup.interactions, f);
 }
 
 StepperSettings stepperSettings(int threads)
@@ -202,10 +198,10 @@ double bytes(const std::vector<T>& v)
 void stepBenchmark(benchmark::State& bs, const Scene* scene, int threads)
 {
     setThreads(threads);
-    withModel([&](auto model) {
+    withModel([&](auto model, const auto& coeffs) {
         using Model = decltype(model);
         ParticleCloud c = scene->state.cloud;
-        Stepper<Model> stepper(model, setup.interactions->coefficients(), *setup.box, setup.gravity,
+        Stepper<Model> stepper(model, coeffs, *setup.box, setup.gravity,
                                stepperSettings(threads), c);
         if (!scene->state.history.empty()) stepper.importHistory(scene->state.history, c);
         stepper.initialise(c, 0, setup.dt, scene->state.forcesKnown);
@@ -226,16 +222,14 @@ void stepBenchmark(benchmark::State& bs, const Scene* scene, int threads)
 void splitBenchmark(benchmark::State& bs, const Scene* scene, int threads)
 {
     setThreads(threads);
-    withModel([&](auto model) {
+    withModel([&](auto model, const auto& coeffs) {
         using Model = decltype(model);
         constexpr bool rotation = Model::hasTorque;
         ParticleCloud c = scene->state.cloud;
         const Box& box = *setup.box;
-        const CoefficientTable& coeffs = setup.interactions->coefficients();
         const StepperSettings st = stepperSettings(threads);
         // The Stepper's skin rule (0: 0.1 x the smallest diameter).
-        scalar rmin = 0;
-        for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+        const scalar rmin = smallestRadius(c);
         const scalar skin = st.skin > 0 ? st.skin : 0.2 * rmin;
         NeighbourList list(skin, 1.0, !std::is_same<decltype(model.tangential), NoTangential>::value);
         WallContacts walls(box);
@@ -333,8 +327,7 @@ void buildBenchmark(benchmark::State& bs, const Scene* scene, int threads)
 {
     setThreads(threads);
     const ParticleCloud& c = scene->state.cloud;
-    scalar rmin = 0;
-    for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+    const scalar rmin = smallestRadius(c);
     const scalar skin = setup.controls.skin > 0 ? setup.controls.skin : 0.2 * rmin;
     NeighbourList list(skin, 1.0, true);
     if (!scene->state.history.empty()) list.importHistory(scene->state.history);
@@ -350,11 +343,10 @@ void buildBenchmark(benchmark::State& bs, const Scene* scene, int threads)
 void forceBenchmark(benchmark::State& bs, const Scene* scene, int threads)
 {
     setThreads(threads);
-    withModel([&](auto model) {
+    withModel([&](auto model, const auto& coeffs) {
         ParticleCloud c = scene->state.cloud;
         const Box& box = *setup.box;
-        scalar rmin = 0;
-        for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+        const scalar rmin = smallestRadius(c);
         NeighbourList list(setup.controls.skin > 0 ? setup.controls.skin : 0.2 * rmin, 1.0,
                            !std::is_same<decltype(model.tangential), NoTangential>::value);
         WallContacts walls(box);
@@ -369,7 +361,7 @@ void forceBenchmark(benchmark::State& bs, const Scene* scene, int threads)
         const auto t0 = std::chrono::steady_clock::now();
         for (auto _ : bs)
         {
-            const ContactStatistics s = computeContactForces(model, setup.interactions->coefficients(), c, list, walls,
+            const ContactStatistics s = computeContactForces(model, coeffs, c, list, walls,
                                                              box, setup.gravity, setup.dt, threads, scratch);
             benchmark::DoNotOptimize(s.contacts);
         }
@@ -412,8 +404,7 @@ CohesionSetup cohesionSetup(const CohesionConfig& cfg)
 scalar cohesionSkin(const CohesionSetup& cs, const ParticleCloud& c)
 {
     if (cs.model.skin > 0) return cs.model.skin;
-    scalar rmin = 0;
-    for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+    const scalar rmin = smallestRadius(c);
     return 0.2 * rmin;
 }
 
@@ -422,10 +413,10 @@ void cohesionStepBenchmark(benchmark::State& bs, const Scene* scene, CohesionCon
 {
     setThreads(threads);
     const CohesionSetup cs = cohesionSetup(cfg);
-    withModel([&](auto model) {
+    withModel([&](auto model, const auto& coeffs) {
         using Model = decltype(model);
         ParticleCloud c = scene->state.cloud;
-        Stepper<Model> stepper(model, setup.interactions->coefficients(), *setup.box, setup.gravity,
+        Stepper<Model> stepper(model, coeffs, *setup.box, setup.gravity,
                                stepperSettings(threads), c, &cs);
         if (!scene->state.history.empty()) stepper.importHistory(scene->state.history, c);
         stepper.initialise(c, 0, setup.dt, scene->state.forcesKnown);
@@ -451,17 +442,15 @@ void cohesionSplitBenchmark(benchmark::State& bs, const Scene* scene, CohesionCo
 {
     setThreads(threads);
     const CohesionSetup cs = cohesionSetup(cfg);
-    withModel([&](auto model) {
+    withModel([&](auto model, const auto& coeffs) {
         using Model = decltype(model);
         constexpr bool rotation = Model::hasTorque;
         ParticleCloud c = scene->state.cloud;
         const Box& box = *setup.box;
-        const CoefficientTable& coeffs = setup.interactions->coefficients();
         const StepperSettings st = stepperSettings(threads);
         // Below the Stepper's parallelThreshold the force passes run serially, as there.
         const int passThreads = c.size() < st.parallelThreshold ? 1 : threads;
-        scalar rmin = 0;
-        for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+        const scalar rmin = smallestRadius(c);
         const scalar skin = st.skin > 0 ? st.skin : 0.2 * rmin;
         NeighbourList list(skin, 1.0, !std::is_same<decltype(model.tangential), NoTangential>::value);
         NeighbourList cohList(cohesionSkin(cs, c), cs.model.cutoff, false);
@@ -610,11 +599,10 @@ void cohesionForceBenchmark(benchmark::State& bs, const Scene* scene, CohesionCo
 void writeInitialForces(const std::string& file, const Scene& scene, const CohesionConfig& cfg)
 {
     const CohesionSetup cs = cohesionSetup(cfg);
-    withModel([&](auto model) {
+    withModel([&](auto model, const auto& coeffs) {
         ParticleCloud c = scene.state.cloud;
         const Box& box = *setup.box;
-        scalar rmin = 0;
-        for (scalar r : c.radius()) rmin = rmin == 0 ? r : std::min(rmin, r);
+        const scalar rmin = smallestRadius(c);
         NeighbourList list(setup.controls.skin > 0 ? setup.controls.skin : 0.2 * rmin, 1.0,
                            !std::is_same<decltype(model.tangential), NoTangential>::value);
         WallContacts walls(box);
@@ -626,7 +614,7 @@ void writeInitialForces(const std::string& file, const Scene& scene, const Cohes
         }
         list.build(c, box);
         PairResults scratch;
-        computeContactForces(model, setup.interactions->coefficients(), c, list, walls, box, setup.gravity, setup.dt,
+        computeContactForces(model, coeffs, c, list, walls, box, setup.gravity, setup.dt,
                              1, scratch);
         NeighbourList cohList(cohesionSkin(cs, c), cs.model.cutoff, false);
         cohList.build(c, box);
@@ -770,8 +758,7 @@ int main(int argc, char** argv)
         prepare(diluteScene->state);
         const scalar impact = expectedImpactSpeed(setup.controls, diluteScene->state.cloud, *setup.box, setup.gravity);
         TimeStepAdvisorSettings as = setup.controls.advisor;
-        as.viscousRolling = setup.interactions->viscousRolling();
-        setup.dt = adviseTimeStep(setup.interactions->species(), setup.interactions->coefficients(), true, impact, as)
+        setup.dt = adviseTimeStep(*setup.interactions, true, impact, as)
                        .dtMax;
         scenes.push_back(std::move(diluteScene));
 

@@ -18,6 +18,7 @@
 #include "stateIO.H"
 #include "Time.H"
 #include "timeStepAdvisor.H"
+#include "withContactModel.H"
 
 #include "runDem.H"
 
@@ -83,7 +84,7 @@ int main(int argc, char* argv[])
         const scalar impactSpeed = expectedImpactSpeed(controls, cloud, box, gravity);
         const TimeStepAdvisorSettings advisorSettings = advisorSettingsFor(controls, interactions, gravity);
         const TimeStepAdvice advice =
-            adviseTimeStep(interactions.species(), interactions.coefficients(), true, impactSpeed, advisorSettings);
+            adviseTimeStep(interactions, true, impactSpeed, advisorSettings);
         Info() << advice.report() << " (impact speed " << impactSpeed << " m/s)\n";
         chooseDeltaT(runTime, advice, controls);
 
@@ -113,12 +114,8 @@ int main(int argc, char* argv[])
         if (!std::filesystem::exists(caseDir / "case.foam")) std::ofstream(caseDir / "case.foam");
 
         // -- Run with the selected contact models ----------------------------------------
-        return std::visit(
-            [&](auto normal, auto tangential, auto rolling) {
-                using Model = ContactModel<decltype(normal), decltype(tangential), decltype(rolling)>;
-                Model model{normal, tangential, rolling};
-                return runDem<Model>(model, runTime, box, gravity, interactions, controls, advice, state);
-            },
-            interactions.normal(), interactions.tangential(), interactions.rolling());
+        return withContactModel(interactions, [&](const auto& model, const auto& table) {
+            return runDem(model, table, runTime, box, gravity, interactions, controls, advice, state);
+        });
     });
 }

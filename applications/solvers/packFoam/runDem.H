@@ -55,12 +55,11 @@ inline std::string duration(double s)
     return b;
 }
 
-// The advisor's settings for this case: the controls, viscous rolling, and cohesion.
+// The advisor's settings for this case: the controls and cohesion.
 inline TimeStepAdvisorSettings advisorSettingsFor(const SolverControls& controls, const InteractionProperties& interactions,
                                                   const vector& gravity)
 {
     TimeStepAdvisorSettings s = controls.advisor;
-    s.viscousRolling = interactions.viscousRolling();
     if (interactions.hasCohesion())
     {
         s.cohesion = true;
@@ -72,7 +71,7 @@ inline TimeStepAdvisorSettings advisorSettingsFor(const SolverControls& controls
 }
 
 template<class Model>
-int runDem(const Model& model, Time& runTime, const Box& box, const vector& gravity,
+int runDem(const Model& model, const typename Model::Table& table, Time& runTime, const Box& box, const vector& gravity,
            const InteractionProperties& interactions, const SolverControls& controls,
            const TimeStepAdvice& /*advice*/, SolverState& state)
 {
@@ -91,7 +90,7 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
     std::unique_ptr<CohesionSetup> cohesion;
     if (interactions.hasCohesion())
         cohesion = std::make_unique<CohesionSetup>(CohesionSetup{interactions.cohesionModel(), interactions.cohesionTable()});
-    Stepper<Model> stepper(model, interactions.coefficients(), box, gravity, st, cloud, cohesion.get());
+    Stepper<Model> stepper(model, table, box, gravity, st, cloud, cohesion.get());
     // Cohesion is a source of energy: the energy-growth guard does not apply.
     GuardSettings guards = controls.guards;
     if (cohesion) guards.energyCheck = false;
@@ -158,7 +157,7 @@ int runDem(const Model& model, Time& runTime, const Box& box, const vector& grav
         for (const vector& U : cloud.U()) vmax = std::isfinite(U.norm()) ? std::max(vmax, U.norm()) : vmax;
         const scalar v = vmax > 10 * vCase ? vCase : std::max(vmax, vCase);
         const TimeStepAdvisorSettings s = advisorSettingsFor(controls, interactions, gravity);
-        return adviseTimeStep(interactions.species(), interactions.coefficients(), true, v, s).dtMax;
+        return adviseTimeStep(interactions.species(), model, table, true, v, s).dtMax;
     };
 
     while (runTime.loop())

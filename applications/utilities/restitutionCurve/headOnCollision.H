@@ -10,7 +10,7 @@
 #pragma once
 
 #include "box.H"
-#include "coefficientTable.H"
+#include "flatCoefficients.H"
 #include "particleCloud.H"
 #include "stepper.H"
 
@@ -37,7 +37,7 @@ struct HeadOnResult
 };
 
 template<class Model>
-HeadOnResult headOnCollision(const Model& model, const CoefficientTable& coeffs, const HeadOnSpecies& species,
+HeadOnResult headOnCollision(const Model& model, const typename Model::Table& coeffs, const HeadOnSpecies& species,
                              int typeI, scalar Ri, int typeJ, scalar Rj, scalar v, scalar dt)
 {
     const bool wall = typeJ < 0;
@@ -95,6 +95,14 @@ HeadOnResult headOnCollision(const Model& model, const CoefficientTable& coeffs,
     r.contactTime = scalar(r.contactSteps) * dt;
     r.e = r.separated ? -approachSpeed() / v : 0;
     return r;
+}
+
+// Flat Hertz-Mindlin coefficients (flatCoefficients.H).
+template<class Model>
+HeadOnResult headOnCollision(const Model& model, const CoefficientTable& coeffs, const HeadOnSpecies& species,
+                             int typeI, scalar Ri, int typeJ, scalar Rj, scalar v, scalar dt)
+{
+    return headOnCollision(model, fromFlat<Model>(coeffs), species, typeI, Ri, typeJ, Rj, v, dt);
 }
 
 } // namespace packFoam

@@ -10,6 +10,8 @@
 //   e_series  1 + sum_k h_k b^(k/2), b = beta v^(1/5), with the h_k known here (h1..h8:
 //             exact C1, C2 and the paper's Eq 8c; restitutionSeries.H)
 //   e_C1C2    1 - C1 b + C2 b^2, the two exact terms
+// for Hertz; for another normal model (hooke) beside its own e(v) (e_model: the normal
+// model's restitution(), analytic for a linear spring-dashpot),
 // to postProcessing/restitutionCurve/e_<A>-<B>.dat (e_<A>-wall.dat). Cohesion is not part of
 // a head-on contact collision here (the ODE and series have none). doc/restitutionCurve.md.
 #include "application.H"
@@ -25,6 +27,7 @@
 #include "solverControls.H"
 #include "solverSetup.H"
 #include "timeStepAdvisor.H"
+#include "withContactModel.H"
 
 #include <cmath>
 #include <cstdio>
@@ -112,7 +115,6 @@ int main(int argc, char* argv[])
         const SolverControls controls =
             SolverControls::read(Dictionary::readFile(post.caseDir() / "system" / "controlDict"));
         TimeStepAdvisorSettings advisor = controls.advisor;
-        advisor.viscousRolling = interactions.viscousRolling();
 
         // system/restitutionCurveDict (optional): pairs (A-B A-wall); vMin 1e-3 [m/s]; vMax 1 [m/s]; n 31;
         // the command line overrides it.
@@ -128,65 +130,94 @@ int main(int argc, char* argv[])
         HeadOnSpecies species;
         species.names = cloud.speciesNames();
         for (const auto& m : interactions.materials()) species.rho.push_back(m.rho);
-        const bool noAttraction = std::get<HertzViscoelastic>(interactions.normal()).noAttraction;
         const std::vector<Pair> pairs = selectPairs(args, settings, species.names);
         settings.warnUnread();
         Info() << "Time " << t.name << ": " << species.names.size() << " species; " << pairs.size()
                << " pair(s), " << n << " speeds from " << vMin << " to " << vMax << " m/s\n";
 
-        for (const Pair& p : pairs)
-        {
-            const bool wall = p.j < 0;
-            const scalar Ri = radii.mean[std::size_t(p.i)], Rj = wall ? 0 : radii.mean[std::size_t(p.j)];
-            const scalar mi = species.rho[std::size_t(p.i)] * 4.0 / 3.0 * pi * Ri * Ri * Ri;
-            const scalar mj = wall ? 0 : species.rho[std::size_t(p.j)] * 4.0 / 3.0 * pi * Rj * Rj * Rj;
-            const scalar Reff = wall ? Ri : Ri * Rj / (Ri + Rj), meff = wall ? mi : mi * mj / (mi + mj);
-            const PairCoefficients& c =
-                wall ? interactions.coefficients().withWall(p.i) : interactions.coefficients().between(p.i, p.j);
-            const scalar beta = restitutionBeta(c.gammaN, c.E, Reff, meff);
-            std::vector<std::vector<double>> rows;
-            scalar worst = 0;
-            for (long k = 0; k < n; ++k)
+        withContactModel(interactions, [&](const auto& model, const auto& table) {
+            using Model = std::decay_t<decltype(model)>;
+            // Hertz: beside the collision ODE and the series in b = beta v^(1/5); any other
+            // normal model: beside its own e(v) (NormalModel::restitution, subModel.H).
+            constexpr bool hertz = std::is_same<typename Model::NormalModel, HertzViscoelastic>::value;
+            for (const Pair& p : pairs)
             {
-                const scalar v = n == 1 ? vMin : vMin * std::pow(vMax / vMin, scalar(k) / scalar(n - 1));
-                const scalar dt =
-                    adviseTimeStep(interactions.species(), interactions.coefficients(), true, v, advisor).dtMax;
-                const HeadOnResult r = std::visit(
-                    [&](auto normal, auto tangential, auto rolling) {
-                        using Model = ContactModel<decltype(normal), decltype(tangential), decltype(rolling)>;
-                        return headOnCollision(Model{normal, tangential, rolling}, interactions.coefficients(),
-                                               species, p.i, Ri, p.j, Rj, v, dt);
-                    },
-                    interactions.normal(), interactions.tangential(), interactions.rolling());
-                const scalar b = beta * std::pow(v, 0.2);
-                const scalar eOde = restitution(b, noAttraction);
-                const scalar eSeries = restitutionSeries(b);
-                const scalar eTwo = 1 - restitutionC1() * b + restitutionC2() * b * b;
-                const scalar rel = r.e / eOde - 1;
-                worst = std::max(worst, std::abs(rel));
-                rows.push_back({v, b, r.e, eOde, eSeries, eTwo, rel, dt, double(r.contactSteps)});
+                const bool wall = p.j < 0;
+                const scalar Ri = radii.mean[std::size_t(p.i)], Rj = wall ? 0 : radii.mean[std::size_t(p.j)];
+                const scalar mi = species.rho[std::size_t(p.i)] * 4.0 / 3.0 * pi * Ri * Ri * Ri;
+                const scalar mj = wall ? 0 : species.rho[std::size_t(p.j)] * 4.0 / 3.0 * pi * Rj * Rj * Rj;
+                const scalar Reff = wall ? Ri : Ri * Rj / (Ri + Rj), meff = wall ? mi : mi * mj / (mi + mj);
+                const auto& c = wall ? table.withWall(p.i) : table.between(p.i, p.j);
+                scalar beta = 0;
+                if constexpr (hertz) beta = restitutionBeta(c.normal.gammaN, c.normal.E, Reff, meff);
+                const bool noAttraction = model.normal.noAttraction;
+                std::vector<std::vector<double>> rows;
+                scalar worst = 0;
+                for (long k = 0; k < n; ++k)
+                {
+                    const scalar v = n == 1 ? vMin : vMin * std::pow(vMax / vMin, scalar(k) / scalar(n - 1));
+                    const scalar dt = adviseTimeStep(interactions.species(), model, table, true, v, advisor).dtMax;
+                    const HeadOnResult r = headOnCollision(model, table, species, p.i, Ri, p.j, Rj, v, dt);
+                    if constexpr (hertz)
+                    {
+                        const scalar b = beta * std::pow(v, 0.2);
+                        const scalar eOde = restitution(b, noAttraction);
+                        const scalar eSeries = restitutionSeries(b);
+                        const scalar eTwo = 1 - restitutionC1() * b + restitutionC2() * b * b;
+                        const scalar rel = r.e / eOde - 1;
+                        worst = std::max(worst, std::abs(rel));
+                        rows.push_back({v, b, r.e, eOde, eSeries, eTwo, rel, dt, double(r.contactSteps)});
+                    }
+                    else
+                    {
+                        const scalar eModel = model.normal.restitution(c.normal, Reff, meff, v);
+                        const scalar rel = r.e / eModel - 1;
+                        worst = std::max(worst, std::abs(rel));
+                        rows.push_back({v, r.e, eModel, rel, dt, double(r.contactSteps)});
+                    }
+                }
+                char head[640];
+                if constexpr (hertz)
+                    std::snprintf(head, sizeof head,
+                                  "restitutionCurve %s: head-on collisions (Eq 8a) with the case's contact models, velocity "
+                                  "Verlet, dt = the advisor's at each impact speed (cRayleigh %g, stepsPerContact %g)\n"
+                                  "R_eff %.6g m, m_eff %.6g kg, E %.6g Pa, gammaN %.6g s, noAttraction %s, "
+                                  "beta = 3/2 gammaN k^(2/5) = %.6g s^(1/5) m^(-1/5)\n"
+                                  "e_ODE: GSL rk8pd collision ODE (restitution.H); e_series: 1 + sum h_k b^(k/2), k <= %d "
+                                  "(h2 = -C1, h4 = C2 exact, h5..h8 the paper's Eq 8c; h9..h20 not available); "
+                                  "e_C1C2 = 1 - C1 b + C2 b^2, C1 = %.8f, C2 = %.8f",
+                                  p.name.c_str(), advisor.cRayleigh, advisor.stepsPerContact, Reff, meff, c.normal.E,
+                                  c.normal.gammaN, noAttraction ? "yes" : "no", beta, restitutionSeriesKnownOrder(),
+                                  restitutionC1(), restitutionC2());
+                else
+                    std::snprintf(head, sizeof head,
+                                  "restitutionCurve %s: head-on collisions (Eq 8a) with the case's contact models, velocity "
+                                  "Verlet, dt = the advisor's at each impact speed (cRayleigh %g, stepsPerContact %g)\n"
+                                  "R_eff %.6g m, m_eff %.6g kg, normal %s: %s, noAttraction %s\n"
+                                  "e_model: the normal model's own e(v) of an isolated head-on impact",
+                                  p.name.c_str(), advisor.cRayleigh, advisor.stepsPerContact, Reff, meff,
+                                  Model::NormalModel::typeName, model.normal.describe(c.normal).c_str(),
+                                  noAttraction ? "yes" : "no");
+                const auto file = post.caseDir() / "postProcessing" / "restitutionCurve" / ("e_" + p.name + ".dat");
+                if (!post.dryRun())
+                {
+                    if constexpr (hertz)
+                        writeTable(file, {"v [m/s]", "b [-]", "e_DEM [-]", "e_ODE [-]", "e_series [-]", "e_C1C2 [-]",
+                                          "e_DEM/e_ODE-1 [-]", "deltaT [s]", "contactSteps [-]"},
+                                   rows, head);
+                    else
+                        writeTable(file, {"v [m/s]", "e_DEM [-]", "e_model [-]", "e_DEM/e_model-1 [-]", "deltaT [s]",
+                                          "contactSteps [-]"},
+                                   rows, head);
+                }
+                Info() << "  " << p.name << ": ";
+                if constexpr (hertz) Info() << "beta " << beta << " s^(1/5) m^(-1/5), ";
+                Info() << "e from " << rows.front()[hertz ? 2 : 1] << " to " << rows.back()[hertz ? 2 : 1] << "; max |e_DEM/"
+                       << (hertz ? "e_ODE" : "e_model") << " - 1| " << worst
+                       << (post.dryRun() ? " (-dry-run: not written)" : "; " + file.string()) << "\n";
             }
-            char head[640];
-            std::snprintf(head, sizeof head,
-                          "restitutionCurve %s: head-on collisions (Eq 8a) with the case's contact models, velocity "
-                          "Verlet, dt = the advisor's at each impact speed (cRayleigh %g, stepsPerContact %g)\n"
-                          "R_eff %.6g m, m_eff %.6g kg, E %.6g Pa, gammaN %.6g s, noAttraction %s, "
-                          "beta = 3/2 gammaN k^(2/5) = %.6g s^(1/5) m^(-1/5)\n"
-                          "e_ODE: GSL rk8pd collision ODE (restitution.H); e_series: 1 + sum h_k b^(k/2), k <= %d "
-                          "(h2 = -C1, h4 = C2 exact, h5..h8 the paper's Eq 8c; h9..h20 not available); "
-                          "e_C1C2 = 1 - C1 b + C2 b^2, C1 = %.8f, C2 = %.8f",
-                          p.name.c_str(), advisor.cRayleigh, advisor.stepsPerContact, Reff, meff, c.E, c.gammaN,
-                          noAttraction ? "yes" : "no", beta, restitutionSeriesKnownOrder(), restitutionC1(),
-                          restitutionC2());
-            const auto file = post.caseDir() / "postProcessing" / "restitutionCurve" / ("e_" + p.name + ".dat");
-            if (!post.dryRun())
-                writeTable(file, {"v [m/s]", "b [-]", "e_DEM [-]", "e_ODE [-]", "e_series [-]", "e_C1C2 [-]",
-                                  "e_DEM/e_ODE-1 [-]", "deltaT [s]", "contactSteps [-]"},
-                           rows, head);
-            Info() << "  " << p.name << ": beta " << beta << " s^(1/5) m^(-1/5), e from " << rows.front()[2] << " to "
-                   << rows.back()[2] << "; max |e_DEM/e_ODE - 1| " << worst
-                   << (post.dryRun() ? " (-dry-run: not written)" : "; " + file.string()) << "\n";
-        }
+            return 0;
+        });
         Info() << "End\n";
         return 0;
     });

@@ -50,6 +50,7 @@
 #pragma once
 
 #include "primitives.H"
+#include "typePairTable.H"
 
 #include <cmath>
 #include <string>
@@ -69,14 +70,7 @@ struct CohesionCoefficients
     bool active() const { return byBondNumber ? bondNumber > 0 : epsilon > 0; }
 };
 
-struct CohesionTable
-{
-    int nTypes = 0;
-    std::vector<CohesionCoefficients> pair; // nTypes x nTypes, symmetric
-    std::vector<CohesionCoefficients> wall; // nTypes
-    const CohesionCoefficients& between(int ti, int tj) const { return pair[std::size_t(ti * nTypes + tj)]; }
-    const CohesionCoefficients& withWall(int ti) const { return wall[std::size_t(ti)]; }
-};
+using CohesionTable = TypePairTable<CohesionCoefficients>;
 
 // No cohesion (the default without a `cohesion` entry).
 struct NoCohesion

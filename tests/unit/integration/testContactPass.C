@@ -26,7 +26,7 @@ struct Scene
             {FaceType::periodic, FaceType::periodic, FaceType::periodic, FaceType::periodic, FaceType::wall,
              FaceType::wall}};
     ParticleCloud cloud;
-    CoefficientTable coeffs;
+    Model::Table coeffs;
 };
 
 // n spheres of radius 2 or 1.2 um at random positions in a layer `height` thick (thin = dense,
@@ -48,12 +48,14 @@ Scene makeScene(int n, scalar height, unsigned seed)
                             1e3 * vector(nd(rng), nd(rng), nd(rng)));
     }
     s.cloud.setMassFromDensity({paperMaterial().rho, 2 * paperMaterial().rho});
-    s.coeffs.nTypes = 2;
-    s.coeffs.pair.resize(4);
-    s.coeffs.pair[0] = coefficients(5e-9, 0.3, 0.002);
-    s.coeffs.pair[1] = s.coeffs.pair[2] = coefficients(3e-9, 0.5, 0.004);
-    s.coeffs.pair[3] = coefficients(1e-9, 0.2, 0.001);
-    s.coeffs.wall = {s.coeffs.pair[0], s.coeffs.pair[3]};
+    CoefficientTable flat;
+    flat.nTypes = 2;
+    flat.pair.resize(4);
+    flat.pair[0] = coefficients(5e-9, 0.3, 0.002);
+    flat.pair[1] = flat.pair[2] = coefficients(3e-9, 0.5, 0.004);
+    flat.pair[3] = coefficients(1e-9, 0.2, 0.001);
+    flat.wall = {flat.pair[0], flat.pair[3]};
+    s.coeffs = fromFlat<Model>(flat);
     return s;
 }
 

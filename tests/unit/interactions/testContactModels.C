@@ -12,14 +12,21 @@ using namespace packFoam;
 
 namespace
 {
-PairCoefficients coefficients()
+// Each sub-model's own parameters (subModel.H).
+struct Params
 {
-    PairCoefficients c;
-    c.E = 1e8 / (1 - 0.09);
-    c.gammaN = 5e-9;
-    c.mu = 0.3;
-    c.deltaMaxFactor = deltaMaxFactor(0.3, 0.3);
-    c.rolling = 0.002;
+    HertzViscoelastic::Coeffs hertz;
+    MindlinDeresiewicz::Coeffs mindlin;
+    ConstantTorqueRolling::Coeffs rolling;
+};
+Params coefficients()
+{
+    Params c;
+    c.hertz.E = 1e8 / (1 - 0.09);
+    c.hertz.gammaN = 5e-9;
+    c.mindlin.mu = 0.3;
+    c.mindlin.deltaMaxFactor = deltaMaxFactor(0.3, 0.3);
+    c.rolling.muR = 0.002;
     return c;
 }
 ContactGeometry headOn(double deltaN, double vn)
@@ -45,27 +52,27 @@ TEST(ContactModels, PairModulusReducesToEq7)
 
 TEST(ContactModels, HertzEq3)
 {
-    const PairCoefficients c = coefficients();
+    const Params c = coefficients();
     const HertzViscoelastic h;
     const double d = 1e-9, R = 2e-6, vn = -0.01;
-    const double expected = 2.0 / 3.0 * c.E * std::sqrt(R) * std::pow(d, 1.5)
-                          - c.gammaN * c.E * std::sqrt(R) * std::sqrt(d) * vn;
-    EXPECT_NEAR(h.force(c, R, d, vn), expected, 1e-12 * std::abs(expected));
+    const double expected = 2.0 / 3.0 * c.hertz.E * std::sqrt(R) * std::pow(d, 1.5)
+                          - c.hertz.gammaN * c.hertz.E * std::sqrt(R) * std::sqrt(d) * vn;
+    EXPECT_NEAR(h.force(c.hertz, R, d, vn), expected, 1e-12 * std::abs(expected));
 }
 
 TEST(ContactModels, NoAttractionClamp)
 {
-    const PairCoefficients c = coefficients();
+    const Params c = coefficients();
     HertzViscoelastic h;
     // Separating fast at small overlap: the damping term exceeds the elastic one.
-    EXPECT_EQ(h.force(c, 2e-6, 1e-12, 10.0), 0.0);
+    EXPECT_EQ(h.force(c.hertz, 2e-6, 1e-12, 10.0), 0.0);
     h.noAttraction = false;
-    EXPECT_LT(h.force(c, 2e-6, 1e-12, 10.0), 0.0);
+    EXPECT_LT(h.force(c.hertz, 2e-6, 1e-12, 10.0), 0.0);
 }
 
 TEST(ContactModels, MindlinSlidingLimitAndStickRegime)
 {
-    const PairCoefficients c = coefficients();
+    const Params c = coefficients();
     const MindlinDeresiewicz m;
     ContactGeometry g = headOn(1e-9, 0);
     g.vij = vector(1.0, 0, 0); // tangential slip along x
@@ -73,29 +80,29 @@ TEST(ContactModels, MindlinSlidingLimitAndStickRegime)
     vector deltaT = vector::Zero();
     bool sliding = false;
     // A tiny step: |deltaT| = 1e-12 << deltaMax = 1.214e-10 * ... stick regime.
-    const vector F1 = m.force(c, g, Fn, 1e-12, deltaT, sliding);
+    const vector F1 = m.force(c.mindlin, g, Fn, 1e-12, deltaT, sliding);
     EXPECT_FALSE(sliding);
-    const double deltaMax = c.deltaMaxFactor * g.deltaN;
+    const double deltaMax = c.mindlin.deltaMaxFactor * g.deltaN;
     const double s = 1 - 1e-12 / deltaMax;
-    EXPECT_NEAR(F1.x(), -c.mu * Fn * (1 - std::pow(s, 1.5)), 1e-18);
+    EXPECT_NEAR(F1.x(), -c.mindlin.mu * Fn * (1 - std::pow(s, 1.5)), 1e-18);
     EXPECT_NEAR(F1.y(), 0, 1e-30);
     // A long step: sliding at mu Fn, history capped at deltaMax.
-    const vector F2 = m.force(c, g, Fn, 1e-6, deltaT, sliding);
+    const vector F2 = m.force(c.mindlin, g, Fn, 1e-6, deltaT, sliding);
     EXPECT_TRUE(sliding);
-    EXPECT_NEAR(F2.norm(), c.mu * Fn, 1e-18);
+    EXPECT_NEAR(F2.norm(), c.mindlin.mu * Fn, 1e-18);
     EXPECT_NEAR(deltaT.norm(), deltaMax, 1e-20);
 }
 
 TEST(ContactModels, HistoryTurnedIntoTangentPlaneKeepsLength)
 {
-    const PairCoefficients c = coefficients();
+    const Params c = coefficients();
     const MindlinDeresiewicz m;
     ContactGeometry g = headOn(1e-9, 0);
     g.n = vector(0, std::sin(0.1), std::cos(0.1)); // the pair has turned by 0.1 rad
     vector deltaT(5e-11, 0, 0);
     deltaT = vector(0, 5e-11, 0); // lies in the old plane z = 0; not in the new one
     bool sliding;
-    m.force(c, g, 1e-6, 0.0, deltaT, sliding); // dt = 0: rotation only
+    m.force(c.mindlin, g, 1e-6, 0.0, deltaT, sliding); // dt = 0: rotation only
     EXPECT_NEAR(deltaT.norm(), 5e-11, 1e-24);
     EXPECT_NEAR(deltaT.dot(g.n), 0, 1e-24);
 }
@@ -129,13 +136,13 @@ TEST(ContactModels, TorquesOfTangentialForce)
     // Contact force Ft on i at i's contact point (-Ri n) gives torque (-Ri n) x Ft;
     // -Ft on j at (+Rj n) gives (Rj n) x (-Ft): both equal -R n x Ft.
     ContactModel<HertzViscoelastic, MindlinDeresiewicz, NoRolling> model;
-    const PairCoefficients c = coefficients();
+    const Params c = coefficients();
     ContactGeometry g = headOn(1e-9, 0);
     g.Rj = 2e-6;
     g.leverJ = 2e-6;
     g.vij = vector(0.01, 0, 0);
     vector deltaT = vector::Zero();
-    const ContactResult r = model.compute(c, g, 1e-9, deltaT);
+    const ContactResult r = model.compute({c.hertz, c.mindlin, {}}, g, 1e-9, deltaT);
     const vector Ft = r.forceOnI - r.normalForce * g.n;
     EXPECT_GT(Ft.norm(), 0);
     EXPECT_TRUE(r.torqueOnI.isApprox((-g.leverI * g.n).cross(Ft)));
@@ -144,22 +151,22 @@ TEST(ContactModels, TorquesOfTangentialForce)
 
 TEST(ContactModels, RollingTorqueMagnitudes)
 {
-    const PairCoefficients c = coefficients();
+    const Params c = coefficients();
     ContactGeometry g = headOn(1e-9, 0);
     g.omegaI = vector(100, 0, 0);
     g.inertiaI = 1e-22;
     const double Fn = 1e-6, dt = 1e-9;
     ContactResult r;
-    ConstantTorqueRolling().torque(c, g, Fn, dt, r);
-    EXPECT_NEAR(r.torqueOnI.x(), -c.rolling * g.Ri * Fn, 1e-24);
+    ConstantTorqueRolling().torque(c.rolling, g, Fn, dt, r);
+    EXPECT_NEAR(r.torqueOnI.x(), -c.rolling.muR * g.Ri * Fn, 1e-24);
     ContactResult v;
-    PairCoefficients cv = c;
-    cv.rolling = 1e-3; // gammaR [s]
+    ViscousRolling::Coeffs cv;
+    cv.gammaR = 1e-3; // [s]
     ViscousRolling().torque(cv, g, Fn, dt, v);
     EXPECT_NEAR(v.torqueOnI.x(), -1e-3 * g.Ri * Fn * 100, 1e-22);
     // Below omegaC the constant torque turns viscous and cannot reverse the spin in a step.
     ContactResult slow;
     g.omegaI = vector(1e-6, 0, 0);
-    ConstantTorqueRolling().torque(c, g, Fn, dt, slow);
+    ConstantTorqueRolling().torque(c.rolling, g, Fn, dt, slow);
     EXPECT_LT(std::abs(slow.torqueOnI.x()) * dt / g.inertiaI, g.omegaI.x());
 }

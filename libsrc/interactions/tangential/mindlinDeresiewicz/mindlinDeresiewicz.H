@@ -8,26 +8,45 @@
 // deltaT is contact history. Each step it is first turned back into the current tangent
 // plane (magnitude kept: the pair may have rotated), then advanced by vt dt, with vt the
 // half-step velocity of velocity Verlet (midpoint rule, second order).
+// Parameters per pair: mu (the Coeffs' default, or the pair's `pairs` entry) and
+// deltaMax / deltaN of Eq 8 with the pair's Poisson ratio (pairMaterial.H).
 // Coefficients: tangential { type mindlinDeresiewicz; mindlinDeresiewiczCoeffs { mu 0.3; } }
 // Units: SI; mu dimensionless.
 #pragma once
 
 #include "contact.H"
+#include "subModel.H"
 
 #include <cmath>
+#include <tuple>
 
 namespace packFoam
 {
 
 struct MindlinDeresiewicz
 {
+    struct Coeffs
+    {
+        scalar mu = 0;             // Coulomb friction coefficient gammaT (Eq 5)         [-]
+        scalar deltaMaxFactor = 0; // mu (2 - xi) / (2 (1 - xi)) (Eq 8)                  [-]
+        static constexpr auto fields() { return std::make_tuple(&Coeffs::mu, &Coeffs::deltaMaxFactor); }
+    };
+
+    scalar mu = 0; // the default of every pair (read)
+
     static constexpr const char* typeName = "mindlinDeresiewicz";
+    static constexpr bool needsHistory = true;
+    static constexpr bool makesTorque = true;
+
+    void read(const Dictionary& coeffs, const ContactPairs& species, Notes& notes);
+    Coeffs coefficients(const ContactPair& p, const ContactPairs& species, Notes& notes) const;
+    std::string describe(const Coeffs& c) const;
 
     // Updates deltaT, returns the tangential force on i; sets `sliding`. Written without
     // branches (selects only), so that the contact pass can evaluate several contacts in
     // one vector instruction (contactForces.H); the cases are those of Eq 5 and 8.
-    PACKFOAM_INLINE vector force(const PairCoefficients& c, const ContactGeometry& g, scalar normalForce,
-                                 scalar dt, vector& deltaT, bool& sliding) const
+    PACKFOAM_INLINE vector force(const Coeffs& c, const ContactGeometry& g, scalar normalForce, scalar dt,
+                                 vector& deltaT, bool& sliding) const
     {
         // Rotate the history into the current tangent plane, keeping its length
         // (one square root and one division: sqrt(|deltaT|^2 / |projected|^2)); a history
@@ -54,21 +73,9 @@ struct MindlinDeresiewicz
         return Ft;
     }
     // Initial tangential stiffness d|Ft|/d|deltaT| at |deltaT| = 0: 3/2 mu Fn / deltaMax.
-    static scalar stiffness(const PairCoefficients& c, scalar normalForce, scalar deltaN)
+    static scalar stiffness(const Coeffs& c, scalar normalForce, scalar deltaN)
     {
         return 1.5 * c.mu * normalForce / (c.deltaMaxFactor * deltaN);
-    }
-};
-
-// No tangential force; no history kept.
-struct NoTangential
-{
-    static constexpr const char* typeName = "none";
-    PACKFOAM_INLINE vector force(const PairCoefficients&, const ContactGeometry&, scalar, scalar, vector&,
-                        bool& sliding) const
-    {
-        sliding = false;
-        return vector::Zero();
     }
 };
 
