@@ -10,6 +10,7 @@
 #include "stateIO.H"
 #include "dictionary.H"
 #include "scene.H"
+#include "testCase.H"
 
 #include <algorithm>
 #include <fstream>
@@ -29,14 +30,6 @@ std::vector<std::string> lines(const fs::path& f)
     std::vector<std::string> out;
     for (std::string l; std::getline(is, l);) out.push_back(l);
     return out;
-}
-
-fs::path scratchCase(const std::string& name)
-{
-    const fs::path d = fs::temp_directory_path() / ("packFoamFO_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
 }
 
 using Model = ContactModel<HertzViscoelastic, MindlinDeresiewicz, NoRolling>;
@@ -119,7 +112,8 @@ functions
 
 TEST(FunctionObjects, WriteSeriesWithHeadersAndRestartFolders)
 {
-    const fs::path caseDir = scratchCase("series");
+    const TemporaryCase scratch("functionObjects-series");
+    const fs::path caseDir = scratch.path();
     const Dictionary d = Dictionary::parse(functionsText);
     Pile pile;
     const scalar dt = 3e-7; // phi every 1 us: at the steps nearest 1, 2, 3 us
@@ -214,7 +208,8 @@ TEST(FunctionObjects, UnknownTypeIsAnError)
 
 TEST(FunctionObjects, PostProcessOverTimeDirectoriesMatchesRunTime)
 {
-    const fs::path caseDir = scratchCase("post");
+    const TemporaryCase scratch("functionObjects-post");
+    const fs::path caseDir = scratch.path();
     const Dictionary d = Dictionary::parse(functionsText);
     Pile pile;
     for (int n = 0; n < 200; ++n) pile.stepper->step(pile.cloud, 2e-9);
@@ -262,7 +257,8 @@ TEST(FunctionObjects, PostProcessOverTimeDirectoriesMatchesRunTime)
 // at every sample, a sample above resetting the run.
 TEST(FunctionObjects, SettleControlStopsAfterDurationBelowThreshold)
 {
-    const fs::path caseDir = scratchCase("settle");
+    const TemporaryCase scratch("functionObjects-settle");
+    const fs::path caseDir = scratch.path();
     const Dictionary d = Dictionary::parse(
         "functions { settle { type settleControl; writeControl runTime; writeInterval 1 [us]; KUgBelow 1e-3; "
         "duration 3 [us]; } }");

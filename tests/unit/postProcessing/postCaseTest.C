@@ -1,6 +1,7 @@
 // PostCase and writeTable: the shared plumbing of the post-processing utilities.
 #include "postCase.H"
 #include "postTable.H"
+#include "testCase.H"
 
 #include "cloudCheck.H"
 #include "postOptions.H"
@@ -24,6 +25,7 @@
 #include <unistd.h>
 
 using namespace packFoam;
+using packFoam::test::TemporaryCase;
 namespace fs = std::filesystem;
 
 namespace
@@ -31,13 +33,12 @@ namespace
 
 struct TinyCase
 {
-    fs::path dir;
+    TemporaryCase scratch{"postCase"};
+    fs::path dir = scratch.path();
     ParticleCloud cloud;
 
     TinyCase()
     {
-        dir = fs::temp_directory_path() / ("postCaseTest_" + std::to_string(::getpid()));
-        fs::remove_all(dir);
         fs::create_directories(dir / "constant");
         fs::create_directories(dir / "system");
         writeFileAtomic(dir / "constant" / "geometry", "min (0 0 0) [um]; max (20 20 20) [um];\n");
@@ -55,7 +56,6 @@ struct TinyCase
             VtkCloudSeries(dir / "VTK").write(std::stod(t), cloud);
         }
     }
-    ~TinyCase() { fs::remove_all(dir); }
 
     argList args(std::vector<std::string> extra = {}) const
     {
