@@ -8,6 +8,7 @@
 
 #include "contactModel.H"
 #include "dictionary.H"
+#include "hookeSpringDashpot.H"
 #include "lennardJonesGap.H"
 
 #include <string>
@@ -18,7 +19,7 @@
 namespace packFoam
 {
 
-using NormalModel = std::variant<HertzViscoelastic>;
+using NormalModel = std::variant<HertzViscoelastic, HookeSpringDashpot>;
 using TangentialModel = std::variant<MindlinDeresiewicz, NoTangential>;
 using RollingModel = std::variant<ConstantTorqueRolling, ViscousRolling, NoRolling>;
 // Cohesion is not part of the contact-model dispatch: the stepper runs its pass when one is
