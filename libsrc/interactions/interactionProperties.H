@@ -7,18 +7,18 @@
 //         large { rho 795.775 [kg/m^3]; Y 1e8 [Pa]; nu 0.3; }
 //         small { $large; }              // or "(large|small)" { ... } for all
 //     }
-// constant/interactionProperties:
+// constant/interactionProperties: one sub-dictionary per family, `type` from the registry
+// (modelRegistry.H), the model's keys in its <type>Coeffs (each model's header says which;
+// doc/physics.md has them all), e.g.
 //     normal     { type hertzViscoelastic;
 //                  hertzViscoelasticCoeffs { gammaN 5e-9 [s]; noAttraction yes; } }
-//         gammaN (a material constant) may instead be derived on one reference pair:
-//             restitution { e 0.9; speed 0.06 [m/s]; pair (large large); }  (collision ODE,
-//             restitution.H) or restitution { beta 0.12; }  (beta = 3/2 gammaN k^(2/5));
-//         the pair defaults to the first species with itself.
+//                  (or restitution { e 0.9; speed 0.06 [m/s]; pair (large large); } or { beta 0.12; })
 //     tangential { type mindlinDeresiewicz; mindlinDeresiewiczCoeffs { mu 0.3; } }   | none
 //     rolling    { type constantTorque; constantTorqueCoeffs { muR 0.002; } }        |
 //                { type viscous; viscousCoeffs { gammaR 2e-3 [s]; } }                | none
 //     walls      { Y 1e8 [Pa]; nu 0.3; }      // optional: default, each species' own material
-//     pairs      { small-large { mu 0.25; } large-wall { gammaN 4e-9 [s]; } }   // optional
+//     pairs      { small-large { mu 0.25; } large-wall { gammaN 4e-9 [s]; } }   // optional: any
+//                model's per-pair keys (ContactPair::override, subModel.H)
 //     cohesion   { type lennardJonesGap; lennardJonesGapCoeffs { epsilon 10 [uJ]; cutoff 3; } } | none
 //                (optional, default none; keys in lennardJonesGap.H; pairs may set epsilon or
 //                bondNumber per species pair or species-wall)
