@@ -67,7 +67,13 @@ inline void computeInverseSpin(const ParticleCloud& c, std::vector<scalar>& inve
 inline std::size_t findContacts(const ParticleCloud& c, NeighbourList& list, std::size_t begin, std::size_t end,
                                 std::size_t out, bool history, bool markContacts, PairResults& s)
 {
-    const scalar* R = c.radius().data();
+    // Written out, not through forEachListedPair (neighbourList.H): that form was not shown to be
+    // as fast (the dilute step, where this loop is most of the work, within noise of +-3 %).
+    const auto& x = c.position();
+    const auto& R = c.radius();
+    const int* offset = list.offset().data();
+    const int* partner = list.partner().data();
+    const vector* shift = list.hasShift() ? list.shift().data() : nullptr;
     vector* deltaT = history ? list.deltaT().data() : nullptr;
     int* pair = s.pair.data();
     int* first = s.first.data();
@@ -76,22 +82,32 @@ inline std::size_t findContacts(const ParticleCloud& c, NeighbourList& list, std
     scalar* distance2 = s.distance2.data();
     int* contactOf = s.contactOf.data();
     std::size_t found = out;
-    forEachListedPair(c, list, begin, end, [&](std::size_t i, std::size_t j, std::size_t k, const vector& d, scalar r2) {
-        const scalar sumR = R[i] + R[j];
-        const bool touching = r2 < sumR * sumR;
-        pair[found] = int(k);
-        first[found] = int(i);
-        second[found] = int(j);
-        separation[found] = d;
-        distance2[found] = r2;
-        if (markContacts) contactOf[k] = touching ? int(found) : -1;
-        if (deltaT) // a select, not a branch: the test is unpredictable in a dense bed
+    for (std::size_t i = begin; i < end; ++i)
+    {
+        const vector xi = x[i];
+        const scalar Ri = R[i];
+        for (int k = offset[i]; k < offset[i + 1]; ++k)
         {
-            const scalar keep = touching ? scalar(1) : scalar(0);
-            deltaT[k] *= keep;
+            const int j = partner[k];
+            vector d = xi - x[std::size_t(j)];
+            if (shift) d -= shift[k];
+            const scalar sumR = Ri + R[std::size_t(j)];
+            const scalar r2 = d.squaredNorm();
+            const bool touching = r2 < sumR * sumR;
+            pair[found] = k;
+            first[found] = int(i);
+            second[found] = j;
+            separation[found] = d;
+            distance2[found] = r2;
+            if (markContacts) contactOf[k] = touching ? int(found) : -1;
+            if (deltaT) // a select, not a branch: the test is unpredictable in a dense bed
+            {
+                const scalar keep = touching ? scalar(1) : scalar(0);
+                deltaT[k] *= keep;
+            }
+            found += touching ? 1 : 0;
         }
-        found += touching ? 1 : 0;
-    });
+    }
     return found - out;
 }
 
