@@ -14,12 +14,15 @@
 // multiple of the update interval k. k = 1: F += F_LJ every step. k > 1, `impulse` (r-RESPA):
 // F += k F_LJ at the evaluation steps only, so the two half kicks around each evaluation give
 // the impulse k dt F_LJ; `held`: the last evaluated F_LJ is added every step.
+// Timer (phaseTimer.H): told as each phase of a step begins; NoPhaseTimer (the default) costs
+// nothing, PhaseClock times the phases (the solver benchmark's split/ and cohSplit/).
 #pragma once
 
 #include "cellGrid.H"
 #include "cohesionForces.H"
 #include "contactForces.H"
 #include "flatCoefficients.H"
+#include "phaseTimer.H"
 #include "velocityVerlet.H"
 
 #include <algorithm>
@@ -43,7 +46,7 @@ struct CohesionSetup
     CohesionTable table;
 };
 
-template<class Model>
+template<class Model, class Timer = NoPhaseTimer>
 class Stepper
 {
 public:
@@ -98,35 +101,45 @@ public:
 
     ContactStatistics step(ParticleCloud& c, scalar dt)
     {
+        timer_.enter(StepPhase::integration);
         kick(c, 0.5 * dt, rotation);
         drift(c, dt);
         ++stepIndex_;
+        timer_.enter(StepPhase::neighbourList);
         const bool resortNow = settings_.resortInterval > 0 && stepIndex_ % settings_.resortInterval == 0;
         if (resortNow || (box_.anyPeriodic() && strayed(c)))
         {
             resort(c);
             list_.build(c, box_);
+            timer_.enter(StepPhase::cohesionList);
             if (cohesion_) cohesionList_->build(c, box_);
         }
         else
         {
             if (list_.needsRebuild(c.position())) list_.build(c, box_);
+            timer_.enter(StepPhase::cohesionList);
             if (cohesion_ && cohesionList_->needsRebuild(c.position())) cohesionList_->build(c, box_);
         }
+        timer_.enter(StepPhase::contactForces);
         last_ = computeContactForces(model_, coeffs_, c, list_, walls_, box_, gravity_, dt, threads(c), scratch_);
         if (cohesion_)
         {
+            timer_.enter(StepPhase::cohesionForces);
             const bool evaluate = stepIndex_ % cohesion_->model.updateInterval == 0;
             if (evaluate)
                 lastCohesion_ = computeCohesionForces(cohesion_->model, cohesion_->table, c, *cohesionList_, box_,
                                                       gravity_, threads(c), field_);
             addCohesion(c, evaluate);
         }
+        timer_.enter(StepPhase::integration);
         kick(c, 0.5 * dt, rotation);
+        timer_.leave();
         return last_;
     }
 
     NeighbourList& list() { return list_; }
+    const PairResults& scratch() const { return scratch_; }
+    Timer& timer() { return timer_; }
     WallContacts& walls() { return walls_; }
     const ContactStatistics& lastStatistics() const { return last_; }
     label stepIndex() const { return stepIndex_; }
@@ -230,6 +243,7 @@ private:
     std::unique_ptr<NeighbourList> cohesionList_;
     CohesionField field_;
     CohesionStatistics lastCohesion_;
+    Timer timer_;
 };
 
 } // namespace packFoam

@@ -218,78 +218,29 @@ void stepBenchmark(benchmark::State& bs, const Scene* scene, int threads)
     });
 }
 
-// split/: the step of stepper.H written out, with a clock around each phase.
+// split/: Stepper<Model>::step as packFoam runs it, with the stepper's phase clock
+// (phaseTimer.H) around each phase.
 void splitBenchmark(benchmark::State& bs, const Scene* scene, int threads)
 {
     setThreads(threads);
     withModel([&](auto model, const auto& coeffs) {
         using Model = decltype(model);
-        constexpr bool rotation = Model::hasTorque;
         ParticleCloud c = scene->state.cloud;
-        const Box& box = *setup.box;
-        const StepperSettings st = stepperSettings(threads);
-        // The Stepper's skin rule (0: 0.1 x the smallest diameter).
-        const scalar rmin = smallestRadius(c);
-        const scalar skin = st.skin > 0 ? st.skin : 0.2 * rmin;
-        NeighbourList list(skin, 1.0, !std::is_same<decltype(model.tangential), NoTangential>::value);
-        WallContacts walls(box);
-        walls.resize(c.size());
-        PairResults scratch;
-        if (!scene->state.history.empty())
-        {
-            list.importHistory(scene->state.history);
-            walls.importHistory(scene->state.history, c);
-        }
-        list.build(c, box);
-        if (!scene->state.forcesKnown)
-        {
-            const std::vector<vector> saved = list.deltaT();
-            const WallContacts savedWalls = walls;
-            computeContactForces(model, coeffs, c, list, walls, box, setup.gravity, setup.dt, threads, scratch);
-            list.deltaT() = saved;
-            walls = savedWalls;
-        }
+        Stepper<Model, PhaseClock> stepper(model, coeffs, *setup.box, setup.gravity, stepperSettings(threads), c);
+        if (!scene->state.history.empty()) stepper.importHistory(scene->state.history, c);
+        stepper.initialise(c, 0, setup.dt, scene->state.forcesKnown);
+        const NeighbourList& list = stepper.list();
+        const PairResults& scratch = stepper.scratch();
         const long builds0 = list.nBuilds();
-        const scalar dt = setup.dt;
-        double tNeighbour = 0, tForce = 0, tIntegration = 0;
-        long contacts = 0, stepIndex = 0;
-        using clock = std::chrono::steady_clock;
-        for (auto _ : bs)
-        {
-            const auto t0 = clock::now();
-            kick(c, 0.5 * dt, rotation);
-            drift(c, dt);
-            const auto t1 = clock::now();
-            ++stepIndex;
-            if (st.resortInterval > 0 && stepIndex % st.resortInterval == 0)
-            {
-                scalar rmax = 0;
-                for (scalar r : c.radius()) rmax = std::max(rmax, r);
-                const std::vector<std::size_t> order = spatialOrder(c.position(), box, 2 * rmax + list.skin());
-                c.permute(order);
-                walls.permute(order);
-                list.build(c, box);
-            }
-            else if (list.needsRebuild(c.position()))
-            {
-                list.build(c, box);
-            }
-            const auto t2 = clock::now();
-            contacts += computeContactForces(model, coeffs, c, list, walls, box, setup.gravity, dt, threads, scratch)
-                            .contacts;
-            const auto t3 = clock::now();
-            kick(c, 0.5 * dt, rotation);
-            const auto t4 = clock::now();
-            tIntegration += seconds(t0, t1) + seconds(t3, t4);
-            tNeighbour += seconds(t1, t2);
-            tForce += seconds(t2, t3);
-        }
+        long contacts = 0;
+        for (auto _ : bs) contacts += stepper.step(c, setup.dt).contacts;
+        const PhaseClock& clock = stepper.timer();
         const double n = double(c.size());
         const double ps = double(bs.iterations()) * n;
-        bs.counters["neighbour_us"] = tNeighbour / ps * 1e6;
-        bs.counters["force_us"] = tForce / ps * 1e6;
-        bs.counters["integration_us"] = tIntegration / ps * 1e6;
-        bs.counters["total_us"] = (tNeighbour + tForce + tIntegration) / ps * 1e6;
+        bs.counters["neighbour_us"] = clock.seconds(StepPhase::neighbourList) / ps * 1e6;
+        bs.counters["force_us"] = clock.seconds(StepPhase::contactForces) / ps * 1e6;
+        bs.counters["integration_us"] = clock.seconds(StepPhase::integration) / ps * 1e6;
+        bs.counters["total_us"] = clock.total() / ps * 1e6;
         bs.counters["builds"] = double(list.nBuilds() - builds0);
         bs.counters["contacts_pp"] = double(contacts) / double(bs.iterations()) / n;
         bs.counters["pairs_pp"] = double(list.nPairs()) / n;
@@ -437,112 +388,38 @@ void cohesionStepBenchmark(benchmark::State& bs, const Scene* scene, CohesionCon
     });
 }
 
-// cohSplit/: the cohesion step of stepper.H written out, with a clock around each phase.
+// cohSplit/: Stepper<Model>::step with cohesion, with the stepper's phase clock
+// (phaseTimer.H) around each phase.
 void cohesionSplitBenchmark(benchmark::State& bs, const Scene* scene, CohesionConfig cfg, int threads)
 {
     setThreads(threads);
     const CohesionSetup cs = cohesionSetup(cfg);
     withModel([&](auto model, const auto& coeffs) {
         using Model = decltype(model);
-        constexpr bool rotation = Model::hasTorque;
         ParticleCloud c = scene->state.cloud;
-        const Box& box = *setup.box;
-        const StepperSettings st = stepperSettings(threads);
-        // Below the Stepper's parallelThreshold the force passes run serially, as there.
-        const int passThreads = c.size() < st.parallelThreshold ? 1 : threads;
-        const scalar rmin = smallestRadius(c);
-        const scalar skin = st.skin > 0 ? st.skin : 0.2 * rmin;
-        NeighbourList list(skin, 1.0, !std::is_same<decltype(model.tangential), NoTangential>::value);
-        NeighbourList cohList(cohesionSkin(cs, c), cs.model.cutoff, false);
-        WallContacts walls(box);
-        walls.resize(c.size());
-        PairResults scratch;
-        CohesionField field;
-        if (!scene->state.history.empty())
-        {
-            list.importHistory(scene->state.history);
-            walls.importHistory(scene->state.history, c);
-        }
-        list.build(c, box);
-        cohList.build(c, box);
-        CohesionStatistics cstat =
-            computeCohesionForces(cs.model, cs.table, c, cohList, box, setup.gravity, passThreads, field);
-        if (!scene->state.forcesKnown)
-        {
-            const std::vector<vector> saved = list.deltaT();
-            const WallContacts savedWalls = walls;
-            computeContactForces(model, coeffs, c, list, walls, box, setup.gravity, setup.dt, passThreads, scratch);
-            list.deltaT() = saved;
-            walls = savedWalls;
-            for (std::size_t p = 0; p < c.size(); ++p) c.force()[p] += scalar(cs.model.updateInterval) * field.force[p];
-        }
+        Stepper<Model, PhaseClock> stepper(model, coeffs, *setup.box, setup.gravity, stepperSettings(threads), c, &cs);
+        if (!scene->state.history.empty()) stepper.importHistory(scene->state.history, c);
+        stepper.initialise(c, 0, setup.dt, scene->state.forcesKnown);
+        const NeighbourList& list = stepper.list();
+        const NeighbourList& cohList = *stepper.cohesionList();
+        const CohesionField& field = *stepper.cohesionField();
         const long builds0 = list.nBuilds(), cohBuilds0 = cohList.nBuilds();
-        const scalar dt = setup.dt;
-        const int k = cs.model.updateInterval;
-        double tNeighbour = 0, tCohList = 0, tForce = 0, tCohesion = 0, tIntegration = 0;
-        long contacts = 0, stepIndex = 0;
-        using clock = std::chrono::steady_clock;
-        for (auto _ : bs)
-        {
-            const auto t0 = clock::now();
-            kick(c, 0.5 * dt, rotation);
-            drift(c, dt);
-            const auto t1 = clock::now();
-            ++stepIndex;
-            bool resorted = false;
-            if (st.resortInterval > 0 && stepIndex % st.resortInterval == 0)
-            {
-                scalar rmax = 0;
-                for (scalar r : c.radius()) rmax = std::max(rmax, r);
-                const std::vector<std::size_t> order = spatialOrder(c.position(), box, 2 * rmax + list.skin());
-                c.permute(order);
-                walls.permute(order);
-                std::vector<vector> f(order.size());
-                for (std::size_t q = 0; q < order.size(); ++q) f[q] = field.force[order[q]];
-                field.force.swap(f);
-                list.build(c, box);
-                resorted = true;
-            }
-            else if (list.needsRebuild(c.position()))
-            {
-                list.build(c, box);
-            }
-            const auto t2 = clock::now();
-            if (resorted || cohList.needsRebuild(c.position())) cohList.build(c, box);
-            const auto t3 = clock::now();
-            contacts += computeContactForces(model, coeffs, c, list, walls, box, setup.gravity, dt, passThreads,
-                                             scratch)
-                            .contacts;
-            const auto t4 = clock::now();
-            if (stepIndex % k == 0)
-            {
-                cstat = computeCohesionForces(cs.model, cs.table, c, cohList, box, setup.gravity, passThreads, field);
-                const scalar kk = scalar(k);
-                auto& F = c.force();
-                for (std::size_t p = 0; p < F.size(); ++p) F[p] += kk * field.force[p];
-            }
-            const auto t5 = clock::now();
-            kick(c, 0.5 * dt, rotation);
-            const auto t6 = clock::now();
-            tIntegration += seconds(t0, t1) + seconds(t5, t6);
-            tNeighbour += seconds(t1, t2);
-            tCohList += seconds(t2, t3);
-            tForce += seconds(t3, t4);
-            tCohesion += seconds(t4, t5);
-        }
+        long contacts = 0;
+        for (auto _ : bs) contacts += stepper.step(c, setup.dt).contacts;
+        const PhaseClock& clock = stepper.timer();
         const double n = double(c.size());
         const double ps = double(bs.iterations()) * n;
-        bs.counters["neighbour_us"] = tNeighbour / ps * 1e6;
-        bs.counters["cohlist_us"] = tCohList / ps * 1e6;
-        bs.counters["force_us"] = tForce / ps * 1e6;
-        bs.counters["cohesion_us"] = tCohesion / ps * 1e6;
-        bs.counters["integration_us"] = tIntegration / ps * 1e6;
-        bs.counters["total_us"] = (tNeighbour + tCohList + tForce + tCohesion + tIntegration) / ps * 1e6;
+        bs.counters["neighbour_us"] = clock.seconds(StepPhase::neighbourList) / ps * 1e6;
+        bs.counters["cohlist_us"] = clock.seconds(StepPhase::cohesionList) / ps * 1e6;
+        bs.counters["force_us"] = clock.seconds(StepPhase::contactForces) / ps * 1e6;
+        bs.counters["cohesion_us"] = clock.seconds(StepPhase::cohesionForces) / ps * 1e6;
+        bs.counters["integration_us"] = clock.seconds(StepPhase::integration) / ps * 1e6;
+        bs.counters["total_us"] = clock.total() / ps * 1e6;
         bs.counters["builds"] = double(list.nBuilds() - builds0);
         bs.counters["cohbuilds"] = double(cohList.nBuilds() - cohBuilds0);
         bs.counters["contacts_pp"] = double(contacts) / double(bs.iterations()) / n;
         bs.counters["cohpairs_pp"] = double(cohList.nPairs()) / n;
-        bs.counters["cohactive_pp"] = double(cstat.activePairs) / n;
+        bs.counters["cohactive_pp"] = double(stepper.lastCohesionStatistics().activePairs) / n;
         // Memory per particle of the cohesion list (no history: no deltaT, no origIds at
         // build; its private positions at build, one vector per particle, counted by size)
         // and of the cohesion field (the per-pair scratch is used by the threaded path only).
