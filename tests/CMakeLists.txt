@@ -33,6 +33,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/case/CMakeLists.txt)
   add_subdirectory(case)
 endif()
 
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/CMakeLists.txt)
+  add_subdirectory(openfoam)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/architecture/CMakeLists.txt)
   add_subdirectory(architecture)
 endif()

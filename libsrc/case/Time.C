@@ -34,8 +34,7 @@ const std::vector<std::string>& Time::defaultKeysReadElsewhere()
     static const std::vector<std::string> keys{
         "application", "functions", "timeStepCheck", "libs",
         // OpenFOAM keys that mean nothing to packFoam: accepted and ignored.
-        "runTimeModifiable", "writeCompression", "graphFormat", "adjustTimeStep", "maxCo",
-        "maxDeltaT"};
+        "runTimeModifiable", "writeCompression", "graphFormat", "maxCo", "maxDeltaT"};
     return keys;
 }
 
@@ -71,16 +70,37 @@ void Time::readControlDict(const std::vector<std::string>& keysReadElsewhere)
     startTimeKey_ = d.getDimensionedOrDefault<scalar>("startTime", dimTime, 0.0);
     endTime_ = d.getDimensioned<scalar>("endTime", dimTime);
 
+    // The time step. `adjustTimeStep yes;` (OpenFOAM's own key): the solver's time-step advisor
+    // supplies it (setDeltaT) and deltaT is only the initial value OpenFOAM's tools read.
+    // `adjustTimeStep no;` (the default): deltaT is the step. The old `deltaT auto;` means
+    // `adjustTimeStep yes;` but no OpenFOAM tool reads it: accepted with a warning.
+    const bool adjustGiven = d.found("adjustTimeStep");
+    const bool adjust = d.getOrDefault<bool>("adjustTimeStep", false);
     const Entry& dt = d.lookupEntry("deltaT");
     if (!dt.isDict() && dt.tokens.size() == 1 && dt.tokens[0].isWord() && dt.tokens[0].text == "auto")
     {
+        if (adjustGiven && !adjust)
+            d.fail("deltaT", "'deltaT auto' contradicts 'adjustTimeStep no': write 'adjustTimeStep yes;' and a"
+                             " number for deltaT (the initial step), or give the step itself");
+        warning("deltaT auto in " + dt.file + " at line " + std::to_string(dt.line)
+                + ": OpenFOAM's tools (foamListTimes, foamToVTK, ParaView's reader) cannot read it"
+                  " (\"expected scalar value, found word 'auto'\"). Write 'adjustTimeStep yes;' and"
+                  " 'deltaT <initial step in s>;': packFoam then uses the time-step advisor's step, as"
+                  " with deltaT auto.");
         deltaTIsAuto_ = true;
         deltaTTarget_ = 0;
     }
     else
     {
-        deltaTTarget_ = d.getDimensioned<scalar>("deltaT", dimTime);
-        if (!(deltaTTarget_ > 0)) d.fail("deltaT", "expected a positive time step or 'auto'");
+        const scalar given = d.getDimensioned<scalar>("deltaT", dimTime);
+        if (!(given > 0))
+            d.fail("deltaT", adjust ? "expected a positive initial time step (adjustTimeStep yes: the time-step"
+                                      " advisor supplies the step; OpenFOAM's tools read this one)"
+                                    : "expected a positive time step (or 'adjustTimeStep yes;' to take the"
+                                      " time-step advisor's)");
+        // adjustTimeStep yes: as deltaT auto, the advisor's step, set before the first one.
+        deltaTIsAuto_ = adjust;
+        deltaTTarget_ = adjust ? 0 : given;
     }
 
     const std::string wc = d.getWordOrDefault(
@@ -232,7 +252,7 @@ void Time::setDeltaT(scalar deltaT)
     {
         std::ostringstream os;
         os << "the time step must be positive and finite, not " << deltaT
-           << (deltaTIsAuto_ ? " (deltaT auto: the time-step advisor derived it from the materials and radii of the "
+           << (deltaTIsAuto_ ? " (adjustTimeStep yes: the time-step advisor derived it from the materials and radii of the "
                                "case; check Y, rho and d)"
                              : "");
         throw FatalError(os.str());
@@ -303,7 +323,7 @@ Time& Time::operator++()
 {
     if (!(deltaTTarget_ > 0))
         throw FatalError(deltaTIsAuto_
-                             ? "deltaT is 'auto' in " + (systemDir() / "controlDict").string()
+                             ? "adjustTimeStep yes (or deltaT auto) in " + (systemDir() / "controlDict").string()
                                    + ": the solver must supply it (Time::setDeltaT) before the first step"
                              : "deltaT must be positive");
     if (!started_)

@@ -4,7 +4,10 @@
 //   startFrom       firstTime | startTime | latestTime           (default latestTime)
 //   startTime       used by startFrom startTime                  (default 0)
 //   endTime         required
-//   deltaT          a number, or `auto`: the solver supplies it with setDeltaT()
+//   deltaT          the step, s (with adjustTimeStep yes: the initial one, for OpenFOAM's tools)
+//   adjustTimeStep  yes: the solver supplies the step with setDeltaT() (its time-step advisor);
+//                   no (default): deltaT is the step. The old `deltaT auto;` means yes (warned:
+//                   OpenFOAM's tools cannot read it)
 //   writeControl    timeStep | runTime | adjustableRunTime | clockTime  (default timeStep)
 //   writeInterval   steps (timeStep), simulated s (runTime, adjustableRunTime), wall s
 //   purgeWrite      keep only the last N time directories written by this run (0: all)
@@ -14,8 +17,7 @@
 //   timePrecision   digits of time names, raised when needed      (default 6)
 //   stopAt          endTime (the only choice packFoam implements)
 // Keys read elsewhere (application, functions, timeStepCheck, libs, and OpenFOAM keys
-// packFoam ignores: runTimeModifiable, writeCompression, graphFormat, adjustTimeStep,
-// maxCo, maxDeltaT) are not reported; any other unread key is (warnUnread). The
+// packFoam ignores: runTimeModifiable, writeCompression, graphFormat, maxCo, maxDeltaT) are not reported; any other unread key is (warnUnread). The
 // `functions` entries keep their read flags, for the function objects' own warnUnread().
 //
 // The loop, as in OpenFOAM:
@@ -105,6 +107,8 @@ public:
     scalar startTime() const { return startTime_; } // the resolved start value, s
     scalar endTime() const { return endTime_; }
     void setEndTime(scalar t) { endTime_ = t; }
+    // Whether the solver supplies the step (setDeltaT): `adjustTimeStep yes;`, or the old
+    // `deltaT auto;` (accepted with a warning: OpenFOAM's tools cannot read it).
     bool deltaTIsAuto() const { return deltaTIsAuto_; }
     // The step just taken after an increment; before the first one, the one set (0 when
     // `auto` and not set yet).

@@ -205,7 +205,7 @@ TokenList toTokens(const std::string& word)
             || c == ')' || c == '[' || c == ']' || c == '"' || c == '\'' || c == '$' || c == '#')
             isWord = false;
     if (isWord && (std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-' || word[0] == '.'
-                   || word[0] == '+' || word.find("//") != std::string::npos || word.find("/*") != std::string::npos))
+                   || word[0] == '+' || word.find('/') != std::string::npos))
         isWord = false;
     return {makeToken(isWord ? Token::Type::word : Token::Type::string, word)};
 }

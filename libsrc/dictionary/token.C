@@ -102,6 +102,17 @@ bool isDelimiter(char c)
         || c == '(' || c == ')' || c == '[' || c == ']' || c == '"' || c == '\'';
 }
 
+// A keyword that may be named in a message (doc/dictionary.md, include policy).
+bool nameable(const std::string& w)
+{
+    if (w.empty() || w.size() > 64) return false;
+    for (char c : w)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == '+'
+              || c == '<' || c == '>' || c == ',' || c == '|'))
+            return false;
+    return true;
+}
+
 } // namespace
 
 TokenList tokenize(const std::string& s, const std::string& fileName)
@@ -123,7 +134,7 @@ TokenList tokenize(const std::string& s, const std::string& fileName)
             const bool starts = k == 0 || out[k - 1].isPunctuation(';') || out[k - 1].isPunctuation('{')
                 || out[k - 1].isPunctuation('}');
             if (starts && (p.type == Token::Type::word || p.type == Token::Type::string))
-                return abbreviate(p.text);
+                return p.type == Token::Type::string || nameable(p.text) ? abbreviate(p.text) : std::string();
             if (p.isPunctuation(';') || p.isPunctuation('}')) break;
             if (out.size() - k > 64) break;
         }
@@ -251,7 +262,8 @@ TokenList tokenize(const std::string& s, const std::string& fileName)
         {
             bool mantissaNonZero = false;
             if (!isNumberSpelling(run, mantissaNonZero))
-                failNumber("malformed number '" + abbreviate(run) + "'", line);
+                failNumber("malformed number '" + abbreviate(run) + "' (OpenFOAM reads a token that starts"
+                           " with a digit as a number; if it is text, quote it: \"" + abbreviate(run) + "\")", line);
             const double v = std::strtod(run.c_str(), nullptr);
             if (!std::isfinite(v))
                 failNumber("number '" + abbreviate(run) + "' is out of range: beyond the largest double"
@@ -268,6 +280,14 @@ TokenList tokenize(const std::string& s, const std::string& fileName)
             continue;
         }
 
+        // A token starting with '.' is a number to OpenFOAM (`../x`, `./x`, `.x`: foamDictionary
+        // stops), so packFoam refuses it too. (OpenFOAM's word also stops at '/' and takes a
+        // leading sign as a token of its own: `a/b` is `a / b` to it, read without complaint;
+        // packFoam reads one word there and quotes such values when it writes them.)
+        if (run[0] == '.')
+            failNumber("'" + abbreviate(run) + "' cannot be read by OpenFOAM (a token starting with '.'"
+                       " is a number to it: foamDictionary stops with 'ill defined primitiveEntry'); quote it: \""
+                       + abbreviate(run) + "\"", line);
         t.type = Token::Type::word;
         t.text = run;
         out.push_back(t);

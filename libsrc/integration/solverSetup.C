@@ -78,7 +78,7 @@ void chooseDeltaT(Time& runTime, const TimeStepAdvice& advice, const SolverContr
         os << "deltaT " << dt << " s in " << (runTime.systemDir() / "controlDict").string()
            << " is above the time-step advisor's limit " << advice.dtMax << " s, set by " << advice.limitedBy
            << " (" << dt / advice.dtMax << " x too large).\n    " << advice.report()
-           << "\n    Use 'deltaT auto;', a deltaT <= " << advice.dtMax
+           << "\n    Use 'adjustTimeStep yes;' (the advisor's step), a deltaT <= " << advice.dtMax
            << " s, or 'timeStepCheck warn;' to run anyway.";
         if (controls.timeStepCheckError) throw FatalError(os.str());
         warning(os.str());

@@ -109,4 +109,34 @@ void writeBoxMesh(const std::filesystem::path& caseDir, const vector& lo, const 
     writeFileAtomic(dir / "boundary", out + end);
 }
 
+std::vector<std::string> writeFvStubs(const std::filesystem::path& caseDir)
+{
+    const std::filesystem::path dir = caseDir / "system";
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw FatalError("cannot create directory " + dir.string() + ": " + ec.message());
+    const std::string note = "// For OpenFOAM's tools only (foamToVTK, ParaView's reader read it with the mesh);\n"
+                             "// packFoam solves no field equation and reads no schemes or solvers.\n\n";
+    std::vector<std::string> written;
+    if (!std::filesystem::exists(dir / "fvSchemes", ec))
+    {
+        std::string out = foamListHeader("dictionary", "system", "fvSchemes", WriteFormat::ascii) + "\n" + note;
+        for (const char* sub : {"ddtSchemes", "gradSchemes", "divSchemes", "laplacianSchemes"})
+            out += std::string(sub) + "\n{\n    default         none;\n}\n\n";
+        out += "interpolationSchemes\n{\n    default         linear;\n}\n\n";
+        out += "snGradSchemes\n{\n    default         corrected;\n}\n\n";
+        while (!out.empty() && out.back() == '\n') out.pop_back();
+        writeFileAtomic(dir / "fvSchemes", out + foamFileFooter());
+        written.push_back("system/fvSchemes");
+    }
+    if (!std::filesystem::exists(dir / "fvSolution", ec))
+    {
+        std::string out = foamListHeader("dictionary", "system", "fvSolution", WriteFormat::ascii) + "\n" + note;
+        out += "solvers\n{\n}";
+        writeFileAtomic(dir / "fvSolution", out + foamFileFooter());
+        written.push_back("system/fvSolution");
+    }
+    return written;
+}
+
 } // namespace packFoam

@@ -18,6 +18,7 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace packFoam
 {
@@ -34,5 +35,11 @@ void writeBoxMesh(const std::filesystem::path& caseDir, const vector& lo, const 
 // The same type for all six faces (the original form; `cyclic` makes a fully periodic box).
 void writeBoxMesh(const std::filesystem::path& caseDir, const vector& lo, const vector& hi,
                   const std::string& patchType = "wall");
+
+// OpenFOAM's tools (foamToVTK, ParaView's reader) construct the finite-volume mesh, which
+// reads system/fvSchemes and system/fvSolution: write minimal ones (no schemes, no solvers;
+// packFoam reads neither) where absent. Existing files are left as they are. Returns the
+// names of the files written.
+std::vector<std::string> writeFvStubs(const std::filesystem::path& caseDir);
 
 } // namespace packFoam

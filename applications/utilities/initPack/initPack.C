@@ -1,11 +1,14 @@
 // initPack: the initial packing of a case. Random sequential addition of polydisperse
 // spheres into the box of constant/geometry, as system/initPackDict says; writes time 0
 // (lagrangian fields, cloudProperties), the one-cell constant/polyMesh, case.foam and the
-// VTK/particles_0.vtp snapshot so ParaView shows it. See doc/initPack.md.
+// VTK/particles_0.vtp snapshot so ParaView shows it; minimal system/fvSchemes, fvSolution
+// and (if the case has none) controlDict where absent, so OpenFOAM's tools open the case.
+// See doc/initPack.md.
 #include "application.H"
 #include "boxMesh.H"
 #include "dictionary.H"
 #include "fileOps.H"
+#include "foamListIO.H"
 #include "initPackCase.H"
 #include "lagrangianIO.H"
 #include "messageStream.H"
@@ -18,9 +21,39 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 using namespace packFoam;
 namespace fs = std::filesystem;
+
+namespace
+{
+
+// A controlDict for a case that has none, so that OpenFOAM's tools (foamListTimes,
+// foamToVTK, ParaView's reader) open it: plain SI numbers, nothing OpenFOAM cannot read.
+// packFoam runs with it too; endTime 0 until the user sets one.
+std::string minimalControlDict()
+{
+    std::string out = foamListHeader("dictionary", "system", "controlDict", WriteFormat::ascii);
+    out += "\n"
+           "// Written by initPack because the case had no controlDict (doc/initPack.md). Set endTime\n"
+           "// (s) before running packFoam; doc/case.md lists the keys.\n\n"
+           "application     packFoam;\n\n"
+           "startFrom       latestTime;\n"
+           "startTime       0;\n"
+           "stopAt          endTime;\n"
+           "endTime         0;\n\n"
+           "adjustTimeStep  yes;            // packFoam takes its time-step advisor's step\n"
+           "deltaT          1e-09;          // the initial step (what OpenFOAM's tools read)\n\n"
+           "writeControl    adjustableRunTime;\n"
+           "writeInterval   0.001;\n"
+           "writeFormat     ascii;\n"
+           "writePrecision  6;\n"
+           "timePrecision   6;";
+    return out + foamFileFooter();
+}
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -92,6 +125,15 @@ int main(int argc, char* argv[])
             writeBoxMesh(caseDir, box.min(), box.max());
             if (!fs::exists(caseDir / "case.foam")) std::ofstream(caseDir / "case.foam").flush();
             Info() << "Wrote constant/polyMesh (one cell) and case.foam\n";
+            // What OpenFOAM's tools need besides the mesh, where the case has none of its own.
+            std::vector<std::string> stubs = writeFvStubs(caseDir);
+            if (!fs::exists(caseDir / "system" / "controlDict"))
+            {
+                writeFileAtomic(caseDir / "system" / "controlDict", minimalControlDict());
+                stubs.push_back("system/controlDict");
+            }
+            for (const std::string& f : stubs)
+                Info() << "Wrote " << f << " (minimal, for OpenFOAM's tools)\n";
         }
         if (settings.writeVTK)
         {

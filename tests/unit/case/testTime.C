@@ -426,3 +426,59 @@ TEST(Time, SetTime)
     ++t;
     EXPECT_EQ(t.timeName(), "0.1");
 }
+
+// Fact: adjustTimeStep yes (OpenFOAM's key) is deltaT auto in a form OpenFOAM's tools read:
+// the solver supplies the step (deltaTIsAuto, 0 until setDeltaT), deltaT is only the
+// initial value, nothing is warned; the write times are those of deltaT auto.
+TEST(Time, AdjustTimeStepYesIsDeltaTAuto)
+{
+    QuietInfo q;
+    TemporaryCase a = timeCase(controlDict("endTime 1e-6;\nadjustTimeStep yes;\ndeltaT 1e-9;\nwriteControl runTime;\n"
+                                           "writeInterval 5e-7;\n"));
+    const int before = warningCount();
+    std::vector<std::string> adjusted;
+    {
+        Time t(a.path(), quietOptions());
+        EXPECT_EQ(warningCount(), before);
+        EXPECT_TRUE(t.deltaTIsAuto());
+        EXPECT_EQ(t.deltaT(), 0);
+        EXPECT_THROW(++t, FatalError);
+        t.setDeltaT(1e-7);
+        adjusted = writeTimes(t);
+    }
+    TemporaryCase b = timeCase(controlDict("endTime 1e-6;\ndeltaT auto;\nwriteControl runTime;\nwriteInterval 5e-7;\n"));
+    testing::internal::CaptureStderr();
+    Time t(b.path(), quietOptions());
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(warningCount(), before + 1);
+    EXPECT_NE(err.find("line 9"), std::string::npos) << err; // deltaT auto's line (after the 7-line header)
+    EXPECT_NE(err.find("adjustTimeStep yes"), std::string::npos) << err;
+    EXPECT_NE(err.find("expected scalar value, found word 'auto'"), std::string::npos) << err;
+    EXPECT_TRUE(t.deltaTIsAuto());
+    t.setDeltaT(1e-7);
+    EXPECT_EQ(writeTimes(t), adjusted);
+    EXPECT_EQ(adjusted, (std::vector<std::string>{"5e-07", "1e-06"}));
+}
+
+// Fact: adjustTimeStep no (and its absence) keeps the given step; auto with an explicit
+// 'no' and a non-positive initial step are refused at their line.
+TEST(Time, AdjustTimeStepNoAndRefusals)
+{
+    QuietInfo q;
+    TemporaryCase a = timeCase(controlDict("endTime 1e-6;\nadjustTimeStep no;\ndeltaT 1e-7;\nwriteInterval 5;\n"));
+    {
+        Time t(a.path(), quietOptions());
+        EXPECT_FALSE(t.deltaTIsAuto());
+        EXPECT_EQ(t.deltaT(), 1e-7);
+    }
+    TemporaryCase b = timeCase(controlDict("endTime 1e-6;\nadjustTimeStep no;\ndeltaT auto;\nwriteInterval 5;\n"));
+    const std::string eb = fatalText([&] { Time t(b.path(), quietOptions()); });
+    EXPECT_NE(eb.find("contradicts 'adjustTimeStep no'"), std::string::npos) << eb;
+    EXPECT_NE(eb.find("@line=10"), std::string::npos) << eb;
+    TemporaryCase c = timeCase(controlDict("endTime 1e-6;\nadjustTimeStep yes;\ndeltaT 0;\nwriteInterval 5;\n"));
+    const std::string ec = fatalText([&] { Time t(c.path(), quietOptions()); });
+    EXPECT_NE(ec.find("positive initial time step"), std::string::npos) << ec;
+    TemporaryCase d = timeCase(controlDict("endTime 1e-6;\nadjustTimeStep maybe;\ndeltaT 1e-7;\nwriteInterval 5;\n"));
+    const std::string ed = fatalText([&] { Time t(d.path(), quietOptions()); });
+    EXPECT_NE(ed.find("adjustTimeStep"), std::string::npos) << ed;
+}

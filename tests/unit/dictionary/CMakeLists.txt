@@ -1,6 +1,7 @@
 packfoam_add_unit_test(testDictionary
   SOURCES testTokens.C testDictionarySyntax.C testDictionaryErrors.C testUnits.C
           testDictionaryWrite.C testSelection.C testOpenFOAMStyle.C testDictionaryRobustness.C
+          testOpenFOAMWords.C
   LIBS packFoamDictionary)
 
 # The libFuzzer targets (tests/fuzz), 20 s each, label fuzz. runFuzz.sh compiles only the

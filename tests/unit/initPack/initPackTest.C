@@ -181,3 +181,56 @@ TEST(initPack, SettingsAndMaxwellianVelocity)
     EXPECT_EQ(rep.countPerSpecies[0], 1000);
     EXPECT_EQ(rep.countPerSpecies[1], 1000);
 }
+
+// Fact: with the mesh, initPack writes what OpenFOAM's tools need where the case has none
+// (system/fvSchemes, fvSolution, controlDict): dictionaries packFoam reads without warning,
+// the controlDict in plain SI numbers with adjustTimeStep yes (no 'auto', no unit words).
+// Files the case has are left byte for byte; -dry-run and writeMesh no write none.
+TEST(initPack, WritesOpenFOAMSystemFilesWhereAbsent)
+{
+    InitPackCase c(packDict("", "0.5", 50));
+    std::string out;
+    ASSERT_EQ(c.run("-dry-run", out), 0) << out;
+    for (const char* f : {"fvSchemes", "fvSolution", "controlDict"})
+        EXPECT_FALSE(fs::exists(c.path() / "system" / f)) << f;
+    ASSERT_EQ(c.run("", out), 0) << out;
+    for (const char* f : {"fvSchemes", "fvSolution", "controlDict"})
+    {
+        ASSERT_TRUE(fs::exists(c.path() / "system" / f)) << f;
+        EXPECT_NE(out.find(std::string("Wrote system/") + f), std::string::npos) << out;
+    }
+    const Dictionary schemes = Dictionary::readFile(c.path() / "system" / "fvSchemes");
+    for (const char* sub : {"ddtSchemes", "gradSchemes", "divSchemes", "laplacianSchemes", "interpolationSchemes",
+                            "snGradSchemes"})
+        EXPECT_TRUE(schemes.isDict(sub)) << sub;
+    EXPECT_TRUE(Dictionary::readFile(c.path() / "system" / "fvSolution").isDict("solvers"));
+    const std::string controlText = readFile(c.path() / "system" / "controlDict");
+    EXPECT_EQ(controlText.find("auto"), std::string::npos) << controlText;
+    EXPECT_EQ(controlText.find('['), std::string::npos) << controlText;
+    const Dictionary control = Dictionary::readFile(c.path() / "system" / "controlDict");
+    EXPECT_TRUE(control.get<bool>("adjustTimeStep"));
+    EXPECT_GT(control.get<scalar>("deltaT"), 0);
+    EXPECT_EQ(control.get<scalar>("endTime"), 0);
+    EXPECT_EQ(control.get<std::string>("writeFormat"), "ascii");
+
+    // Existing files stay as they are (a case's own controlDict, fvSchemes).
+    InitPackCase d(packDict("", "0.5", 50));
+    const std::string own = "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\n"
+                            "endTime 0.01;\nadjustTimeStep yes;\ndeltaT 1e-9;\nwriteInterval 10;\n"
+                            "writeFormat binary;\n";
+    const std::string ownSchemes = "FoamFile { version 2.0; format ascii; class dictionary; object fvSchemes; }\n"
+                                   "ddtSchemes { default Euler; }\n";
+    d.writeFile("system/controlDict", own);
+    d.writeFile("system/fvSchemes", ownSchemes);
+    ASSERT_EQ(d.run("", out), 0) << out;
+    EXPECT_EQ(readFile(d.path() / "system" / "controlDict"), own);
+    EXPECT_EQ(readFile(d.path() / "system" / "fvSchemes"), ownSchemes);
+    EXPECT_TRUE(fs::exists(d.path() / "system" / "fvSolution"));
+    EXPECT_EQ(out.find("Wrote system/controlDict"), std::string::npos) << out;
+
+    // writeMesh no: no mesh, and none of the files that go with it.
+    InitPackCase e(packDict("writeMesh no;\n", "0.5", 50));
+    ASSERT_EQ(e.run("", out), 0) << out;
+    for (const char* f : {"fvSchemes", "fvSolution", "controlDict"})
+        EXPECT_FALSE(fs::exists(e.path() / "system" / f)) << f;
+}
