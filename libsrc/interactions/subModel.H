@@ -8,7 +8,9 @@
 //       exactly these into its lane rows (laneRows.H), and checkFields<Coeffs>() refuses a
 //       struct with a member that is not listed.
 //   static constexpr const char* typeName;            its `type` in interactionProperties
-//   static constexpr bool needsHistory, makesTorque, usesInverseSpin, cohesive;
+//   capability flags: normal `cohesive` (pulls with noAttraction off is not cohesion: false
+//       for both normal models), tangential `needsHistory` and `makesTorque`, rolling
+//       `makesTorque` and `usesInverseSpin` (ContactModel combines them);
 //   void read(const Dictionary& coeffs, const ContactPairs& species, Notes& notes);
 //       its <typeName>Coeffs dictionary: settings and the defaults of its parameters
 //   Coeffs coefficients(const ContactPair& p, const ContactPairs& species, Notes& notes) const;
@@ -17,8 +19,9 @@
 //   std::string describe(const Coeffs&) const;        one pair's parameters for the log
 //   the force (normal), the force and its history (tangential), the torque (rolling), and
 //   normal: NormalLimits limits(const Coeffs&, scalar R, scalar m, scalar v) const, the
-//       stable-step facts of an impact at v (timeStepAdvisor.H), and
-//       scalar restitution(const Coeffs&, R, m, v) const, e of an isolated head-on impact;
+//       stable-step facts of an impact at v (timeStepAdvisor.H),
+//       scalar restitution(const Coeffs&, R, m, v) const, e of an isolated head-on impact,
+//       bool noAttraction (the clamp) and contactLabel (the advisor's name for its t_c);
 //   rolling: scalar timeStepLimit(const Coeffs&, Rmin, Imin, Fmax) const.
 #pragma once
 

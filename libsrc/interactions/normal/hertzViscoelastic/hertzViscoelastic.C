@@ -63,7 +63,7 @@ HertzViscoelastic::Coeffs HertzViscoelastic::coefficients(const ContactPair& p, 
     c.gammaN = over && (over->found("gammaN") || over->found("restitution"))
                    ? gammaNFrom(*over, species, noAttraction, " of " + p.name, notes)
                    : gammaN;
-    if (c.gammaN < 0) over->fail("gammaN", "gammaN must be >= 0");
+    if (over && c.gammaN < 0) over->fail("gammaN", "gammaN must be >= 0");
     return c;
 }
 
