@@ -7,7 +7,8 @@
 #      foamToVTK converts every time with all particles and their fields;
 #   3. a case with no controlDict, fvSchemes or fvSolution (the binaryBox tutorial without
 #      them): initPack writes minimal ones and foamListTimes and foamToVTK open it;
-#   4. ParaView's OpenFOAM reader (pvpython) loads case.foam of case 2, where pvpython exists.
+#   4. ParaView's OpenFOAM reader loads case.foam of case 2 (all particles and fields of the
+#      last time), where pvpython or pvbatch with paraview.simple exists.
 # Usage: openfoamToolsTest.sh <project dir> <dir of packFoam> <dir of initPack> <dir of packDict>
 # Exit 77 (skipped) when no OpenFOAM is found: foamDictionary on PATH, or an etc/bashrc at
 # $OPENFOAM_BASHRC, /usr/share/openfoam (Debian's package), /usr/lib/openfoam/openfoam*,
@@ -80,6 +81,7 @@ else
     fail "foamListTimes"; lastLines
 fi
 if foam foamToVTK -case "$c" -name VTK.openfoam; then
+    echo "OpenFOAM $(grep -m1 '^Build' "$work/foam.log" || echo 'build: unknown')"
     nv=$(find "$c/VTK.openfoam/lagrangian/particles" -name '*.vtp' 2> /dev/null | wc -l)
     [ "$nv" = 3 ] && ok "foamToVTK: 3 times of the cloud" || fail "foamToVTK wrote $nv particle files, expected 3"
     for v in "$c"/VTK.openfoam/lagrangian/particles/*.vtp; do
@@ -120,24 +122,27 @@ for f in g particleProperties interactionProperties; do cp "$src/tutorials/packF
 (cd "$b" && packFoam > log.packFoam 2>&1) && ok "packFoam reads initPack's minimal controlDict" \
     || { fail "packFoam on initPack's minimal controlDict"; tail -5 "$b/log.packFoam"; }
 
-# -- 4. ParaView's OpenFOAM reader ---------------------------------------------------------
-if command -v pvpython > /dev/null 2>&1; then
+# -- 4. ParaView's OpenFOAM reader (pvpython, or pvbatch: Debian's paraview + python3-paraview)
+pv=$(command -v pvpython || command -v pvbatch || true)
+if [ -n "$pv" ] && echo "import paraview.simple" > "$work/probe.py" && "$pv" "$work/probe.py" > /dev/null 2>&1; then
     cat > "$work/reader.py" << EOF
-from paraview.simple import OpenFOAMReader, UpdatePipeline
+from paraview.simple import OpenFOAMReader
 r = OpenFOAMReader(FileName="$c/case.foam")
+r.UpdatePipelineInformation()
 r.MeshRegions = ["lagrangian/particles"]
 r.UpdatePipelineInformation()
 times = list(r.TimestepValues)
 r.UpdatePipeline(times[-1])
-print("times", times, "points", r.GetDataInformation().GetNumberOfPoints())
+print("times", times, "points", r.GetDataInformation().GetNumberOfPoints(), "arrays", sorted(r.PointData.keys()))
 EOF
-    if pvpython "$work/reader.py" > "$work/pv.log" 2>&1 && grep -q "points 24" "$work/pv.log"; then
-        ok "ParaView OpenFOAMReader: $(grep times "$work/pv.log")"
+    if "$pv" "$work/reader.py" > "$work/pv.log" 2>&1 \
+       && grep -q "points 24 arrays \['U', 'd', 'force', 'omega', 'origId', 'torque', 'typeId'\]" "$work/pv.log"; then
+        ok "ParaView OpenFOAMReader ($(basename "$pv")): $(grep times "$work/pv.log")"
     else
-        fail "ParaView OpenFOAMReader"; tail -5 "$work/pv.log"
+        fail "ParaView OpenFOAMReader ($pv)"; tail -5 "$work/pv.log"
     fi
 else
-    echo "note  no pvpython: ParaView's OpenFOAM reader not checked"
+    echo "note  no pvpython or pvbatch with paraview.simple: ParaView's OpenFOAM reader not checked"
 fi
 
 [ "$failures" = 0 ] || { echo "$failures failure(s)"; exit 1; }
