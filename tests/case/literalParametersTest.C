@@ -23,6 +23,7 @@ TEST(LiteralParameters, refusedWithTheAdvisorsDampingLimit)
     c.writeFile("constant/geometry", geometryText(hi));
     c.set("constant/particleProperties", "Y", "1e8 [Pa]");
     c.replace("constant/interactionProperties", "restitution \\{[^}]*\\}", "gammaN 5e-5 [s];");
+    c.set("system/controlDict", "adjustTimeStep", "no");
     c.set("system/controlDict", "deltaT", "1e-6");
     c.set("system/controlDict", "endTime", "1e-3");
     c.set("system/controlDict", "reportInterval", "100000; nThreads 1");

@@ -11,7 +11,7 @@
 t=$work/template
 tinyCase "$t"
 cat > "$t/system/sweepDict" << 'DICT'
-output   ../sweep;
+output   "../sweep";
 jobs     2;
 commands (initPack packFoam);
 collect  (phi energy);

@@ -37,6 +37,7 @@ TEST(UnstableRun, stopsWithDiagnosisAndKeepsOnlyGoodTimes)
 
     const double dt = 20 * dtAdvisor;
     const int maxSteps = 4000;
+    c.set("system/controlDict", "adjustTimeStep", "no");
     c.set("system/controlDict", "deltaT", num(dt));
     c.set("system/controlDict", "timeStepCheck", "warn");
     c.set("system/controlDict", "writeControl", "timeStep");
@@ -106,6 +107,7 @@ TEST(UnstableRun, SafeDeltaTIsPositiveAfterABlowUp)
     const vector hi = writePile(c.path(), spec);
     c.writeFile("constant/geometry", geometryText(hi));
     c.set("system/controlDict", "reportInterval", "100000; nThreads 1");
+    c.set("system/controlDict", "adjustTimeStep", "no");
     c.set("system/controlDict", "deltaT", "5.41814e-07");
     c.set("system/controlDict", "timeStepCheck", "warn");
     c.set("system/controlDict", "writeControl", "timeStep");

@@ -205,6 +205,7 @@ case_dryRunWritesNothing()
 case_unstableRunStopsWithADiagnosis()
 {
     tinyCaseWithZero c
+    packDict c/system/controlDict -entry adjustTimeStep -set no > /dev/null
     packDict c/system/controlDict -entry deltaT -set 2e-6 > /dev/null
     packDict c/system/controlDict -entry timeStepCheck -set warn > /dev/null 2>&1 || true
     packDict c/system/controlDict -entry endTime -set 2e-3 > /dev/null

@@ -4,14 +4,14 @@
 # resumption of a case whose initPack was killed.
 
 # sweepTemplate DIR AXES [LINES]: tinyCase DIR with a system/sweepDict whose axes block
-# holds AXES, output ../sweep, the commands (true) (no solver: a case is cloned and "run"
+# holds AXES, output "../sweep", the commands (true) (no solver: a case is cloned and "run"
 # at once) unless LINES (more sweepDict lines, before axes) say otherwise.
 sweepTemplate()
 {
     local d=$1 axes=$2 lines=${3:-}
     tinyCase "$d"
     {
-        echo "output   ../sweep;"
+        echo 'output   "../sweep";'
         printf '%s\n' "$lines"
         case "$lines" in *commands*) ;; *) echo "commands (true);" ;; esac
         echo "axes"
@@ -123,7 +123,7 @@ case_axisFileOutsideCase()
 {
     mkdir -p elsewhere
     printf 'seed 1;\n' > elsewhere/dict
-    sweepTemplate t 'seed { file ../elsewhere/dict; entry seed; values (7); }'
+    sweepTemplate t 'seed { file "../elsewhere/dict"; entry seed; values (7); }'
     refusedUnchanged . packSweep -case t
     expectMessage 't/system/sweepDict' "axes/seed/file: '../elsewhere/dict' leads outside the case"
     sweepTemplate u 'seed { file system/../../../../../../../../elsewhere/dict; entry seed; values (7); }'

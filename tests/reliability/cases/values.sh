@@ -54,7 +54,7 @@ case_endTimeReachedSaysNothingToDo()
 case_unknownKeywordValueOfDeltaTIsRefused() { refusedValue system/controlDict deltaT "-1e-8"; expectMessage "positive"; }
 case_zeroWriteIntervalIsRefused() { refusedValue system/controlDict writeInterval 0; }
 case_unknownWriteControlListsTheChoices() { refusedValue system/controlDict writeControl everyStep; expectMessage "adjustableRunTime" "timeStep"; }
-case_unknownNormalModelListsTheChoices() { refusedValue constant/interactionProperties type hooke; expectMessage "hertzViscoelastic"; }
+case_unknownNormalModelListsTheChoices() { refusedValue constant/interactionProperties type jkr; expectMessage "hertzViscoelastic" "hooke"; }
 
 # Walls' own material: Y <= 0 and nu outside (-1, 0.5) refused where read.
 wallMaterial()
