@@ -1,6 +1,7 @@
 // Small steps of the solver's set-up, shared by packFoam and its tests:
 // species radii from the cloud, the advisor's impact speed,
-// and the choice of deltaT (auto, or a given value checked against the advisor).
+// and the choice of deltaT (adjustTimeStep yes: the advisor's; otherwise the given value, checked
+// against the advisor).
 #pragma once
 
 #include "box.H"
@@ -28,7 +29,7 @@ SpeciesRadii speciesRadii(const ParticleCloud& cloud);
 scalar expectedImpactSpeed(const SolverControls& controls, const ParticleCloud& cloud, const Box& box,
                            const vector& gravity);
 
-// deltaT auto: the advisor's value. A given deltaT above it: FatalError (timeStepCheck
+// adjustTimeStep yes (or the older deltaT auto): the advisor's value. A given deltaT above it: FatalError (timeStepCheck
 // error, the default) or a warning (timeStepCheck warn).
 void chooseDeltaT(Time& runTime, const TimeStepAdvice& advice, const SolverControls& controls);
 

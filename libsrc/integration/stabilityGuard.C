@@ -78,7 +78,7 @@ void checkStability(const ParticleCloud& c, const GuardSettings& s, scalar maxOv
     {
         if (!c.position()[p].allFinite() || !c.U()[p].allFinite() || !c.omega()[p].allFinite())
             fail("particle state is NaN or Inf", c.origId()[p], time, dt, safeDt,
-                 "Reduce deltaT (or use deltaT auto) and check the damping and stiffness.");
+                 "Reduce deltaT (or use adjustTimeStep yes: the advisor's step) and check the damping and stiffness.");
     }
     if (maxOverlapRatio > s.maxOverlapRatio)
     {
