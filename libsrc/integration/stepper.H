@@ -21,7 +21,6 @@
 #include "cellGrid.H"
 #include "cohesionForces.H"
 #include "contactForces.H"
-#include "flatCoefficients.H"
 #include "phaseTimer.H"
 #include "velocityVerlet.H"
 
@@ -66,12 +65,6 @@ public:
             cohesionList_ = std::make_unique<NeighbourList>(chooseSkin(cs, cloud), cohesion->model.cutoff, false);
         }
     }
-
-    // Flat Hertz-Mindlin coefficients (flatCoefficients.H), for callers that have them.
-    Stepper(Model model, const CoefficientTable& flat, const Box& box, const vector& gravity,
-            StepperSettings settings, const ParticleCloud& cloud, const CohesionSetup* cohesion = nullptr)
-    : Stepper(model, fromFlat<Model>(flat), box, gravity, settings, cloud, cohesion)
-    {}
 
     static constexpr bool rotation = Model::hasTorque;
 

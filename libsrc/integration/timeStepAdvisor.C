@@ -24,20 +24,6 @@ TimeStepAdvice adviseTimeStep(const InteractionProperties& ip, bool walls, scala
     });
 }
 
-TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, const CoefficientTable& coeffs,
-                              bool walls, scalar impactSpeed, const TimeStepAdvisorSettings& st)
-{
-    if (st.viscousRolling)
-    {
-        using Model = ContactModel<HertzViscoelastic, NoTangential, ViscousRolling>;
-        const Model::Table t = fromFlat<Model>(coeffs);
-        return adviseTimeStep(species, Model(), t, walls, impactSpeed, st);
-    }
-    using Model = ContactModel<HertzViscoelastic, NoTangential, NoRolling>;
-    const Model::Table t = fromFlat<Model>(coeffs);
-    return adviseTimeStep(species, Model(), t, walls, impactSpeed, st);
-}
-
 TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, const PairLimitsOf& limits,
                               const std::string& contactLabel, bool walls, scalar impactSpeed,
                               const TimeStepAdvisorSettings& st)
@@ -45,8 +31,8 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
     TimeStepAdvice a;
     a.contactLabel = contactLabel;
     const scalar inf = std::numeric_limits<scalar>::infinity();
-    a.rayleigh = a.hertz = a.damping = a.rolling = a.cohesion = inf;
-    std::string rayleighWho, hertzWho, dampingWho, rollingWho, cohesionWho;
+    a.rayleigh = a.contact = a.damping = a.rolling = a.cohesion = inf;
+    std::string rayleighWho, contactWho, dampingWho, rollingWho, cohesionWho;
     const scalar v = std::max(impactSpeed, 1e-6);
 
     for (std::size_t s = 0; s < species.size(); ++s)
@@ -71,7 +57,7 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
                         scalar vPair) {
         const PairLimits l = limits(i, j, R, m, vPair, Rmin, Imin);
         const scalar contact = l.contactTime / st.stepsPerContact;
-        if (contact < a.hertz) { a.hertz = contact; hertzWho = who; }
+        if (contact < a.contact) { a.contact = contact; contactWho = who; }
         if (l.damping < a.damping) { a.damping = l.damping; dampingWho = who; }
         if (l.rolling < a.rolling) { a.rolling = l.rolling; rollingWho = who; }
     };
@@ -96,9 +82,9 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
             consider(int(i), -1, Ri, mi, Ri, 0.4 * mi * Ri * Ri, who, vWall);
         }
     }
-    a.dtMax = std::min({a.rayleigh, a.hertz, a.damping, a.rolling, a.cohesion});
+    a.dtMax = std::min({a.rayleigh, a.contact, a.damping, a.rolling, a.cohesion});
     if (a.dtMax == a.rayleigh) a.limitedBy = "the Rayleigh time of " + rayleighWho;
-    else if (a.dtMax == a.hertz) a.limitedBy = "the " + contactLabel + " contact time of " + hertzWho + " pairs";
+    else if (a.dtMax == a.contact) a.limitedBy = "the " + contactLabel + " contact time of " + contactWho + " pairs";
     else if (a.dtMax == a.damping) a.limitedBy = "the normal damping of " + dampingWho + " pairs";
     else if (a.dtMax == a.rolling) a.limitedBy = "the viscous rolling resistance of " + rollingWho + " pairs";
     else a.limitedBy = "the cohesion well of " + cohesionWho + " pairs";
@@ -110,7 +96,7 @@ std::string TimeStepAdvice::report() const
     std::ostringstream os;
     os.precision(4);
     os << "Time-step advisor: dt <= " << dtMax << " s, set by " << limitedBy << "\n"
-       << "    Rayleigh " << rayleigh << " s, " << contactLabel << " contact " << hertz << " s, damping " << damping << " s";
+       << "    Rayleigh " << rayleigh << " s, " << contactLabel << " contact " << contact << " s, damping " << damping << " s";
     if (std::isfinite(rolling)) os << ", rolling " << rolling << " s";
     if (std::isfinite(cohesion))
         os << ", cohesion well " << cohesion << " s (speed gained in the well up to " << cohesionSpeed << " m/s)";

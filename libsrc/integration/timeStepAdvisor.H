@@ -15,7 +15,7 @@
 //              depth, the speed a pair gains falling into the well (used by Hertz and damping)
 #pragma once
 
-#include "flatCoefficients.H"
+#include "contactModel.H"
 #include "lennardJonesGap.H"
 #include "material.H"
 
@@ -31,13 +31,13 @@ class InteractionProperties;
 struct TimeStepAdvice
 {
     scalar rayleigh = 0;
-    scalar hertz = 0;         // the normal model's contact time / stepsPerContact (Hertz's, or hooke's)
+    scalar contact = 0;       // the normal model's contact time / stepsPerContact (Hertz's, or hooke's)
     scalar damping = 0;
     scalar rolling = 0;
     scalar cohesion = 0;      // the well's limit (infinite without cohesion)
     scalar cohesionSpeed = 0; // largest speed gained falling into a well [m/s]
     scalar dtMax = 0;
-    std::string contactLabel = "Hertz"; // whose contact time `hertz` is
+    std::string contactLabel = "Hertz"; // whose contact time `contact` is
     std::string limitedBy; // "Rayleigh time of small", "Hertz contact time of small-large", ...
     std::string report() const; // several lines for the log
 };
@@ -46,7 +46,6 @@ struct TimeStepAdvisorSettings
 {
     scalar cRayleigh = 0.2;
     scalar stepsPerContact = 50;
-    bool viscousRolling = false; // for the flat-table overload only: the models' own say otherwise
     // Cohesion (off unless `cohesion` is set): model, strengths, |g| for bond numbers.
     bool cohesion = false;
     LennardJonesGap cohesionModel;
@@ -90,10 +89,5 @@ TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, con
 // With the case's selected models (withContactModel.H).
 TimeStepAdvice adviseTimeStep(const InteractionProperties& interactions, bool walls, scalar impactSpeed,
                               const TimeStepAdvisorSettings& settings = {});
-
-// Flat Hertz-Mindlin coefficients (flatCoefficients.H): Hertz normal, and the viscous rolling
-// limit with gammaR = rolling where settings.viscousRolling.
-TimeStepAdvice adviseTimeStep(const std::vector<SpeciesProperties>& species, const CoefficientTable& coeffs,
-                              bool walls, scalar impactSpeed, const TimeStepAdvisorSettings& settings = {});
 
 } // namespace packFoam

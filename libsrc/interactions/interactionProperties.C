@@ -145,40 +145,6 @@ InteractionProperties InteractionProperties::read(const std::filesystem::path& c
     return p;
 }
 
-CoefficientTable InteractionProperties::coefficients() const
-{
-    const int n = int(names_.size());
-    CoefficientTable f = CoefficientTable::uniform(n, PairCoefficients());
-    auto fill = [&](const auto& tables, auto&& set) {
-        std::visit(
-            [&](const auto& t) {
-                for (std::size_t k = 0; k < t.pair.size(); ++k) set(f.pair[k], t.pair[k]);
-                for (std::size_t k = 0; k < t.wall.size(); ++k) set(f.wall[k], t.wall[k]);
-            },
-            tables);
-    };
-    fill(normalTable_, [](PairCoefficients& p, const auto& c) {
-        if constexpr (std::is_same<std::decay_t<decltype(c)>, HertzViscoelastic::Coeffs>::value)
-        {
-            p.E = c.E;
-            p.gammaN = c.gammaN;
-        }
-    });
-    fill(tangentialTable_, [](PairCoefficients& p, const auto& c) {
-        if constexpr (std::is_same<std::decay_t<decltype(c)>, MindlinDeresiewicz::Coeffs>::value)
-        {
-            p.mu = c.mu;
-            p.deltaMaxFactor = c.deltaMaxFactor;
-        }
-    });
-    fill(rollingTable_, [](PairCoefficients& p, const auto& c) {
-        using C = std::decay_t<decltype(c)>;
-        if constexpr (std::is_same<C, ConstantTorqueRolling::Coeffs>::value) p.rolling = c.muR;
-        if constexpr (std::is_same<C, ViscousRolling::Coeffs>::value) p.rolling = c.gammaR;
-    });
-    return f;
-}
-
 std::vector<SpeciesProperties> InteractionProperties::species() const
 {
     std::vector<SpeciesProperties> s;

@@ -25,7 +25,6 @@
 // Units: SI after reading.
 #pragma once
 
-#include "flatCoefficients.H"
 #include "modelRegistry.H"
 #include "pairMaterial.H"
 
@@ -67,14 +66,10 @@ public:
                               std::get<TypePairTable<typename T::Coeffs>>(tangentialTable_),
                               std::get<TypePairTable<typename R::Coeffs>>(rollingTable_));
     }
-    // The flat coefficients of the Hertz-Mindlin-rolling models (flatCoefficients.H), for
-    // callers not yet on contactTable; zero where the selected model has no such parameter.
-    CoefficientTable coefficients() const;
     const std::vector<Material>& materials() const { return materials_; }
     const std::vector<std::string>& speciesNames() const { return names_; }
     // For the time-step advisor (smallest radius of each species).
     std::vector<SpeciesProperties> species() const;
-    bool viscousRolling() const { return std::holds_alternative<ViscousRolling>(rolling_); }
     // Cohesion (lennardJonesGap.H): selected model, its switches and per-pair strengths.
     const CohesionModel& cohesion() const { return cohesion_; }
     bool hasCohesion() const { return std::holds_alternative<LennardJonesGap>(cohesion_); }

@@ -3,9 +3,10 @@
 //
 // For each species pair (and each species with the wall) and each impact speed, log spaced
 // from -vMin to -vMax, it runs one collision through the solver's Stepper (velocity Verlet,
-// the models and coefficients of constant/interactionProperties, headOnCollision.H) with the
-// time step the solver's advisor gives at that impact speed (timeStepAdvisor.H with the
-// controlDict's cRayleigh and stepsPerContact, i.e. `deltaT auto`), and writes beside it
+// the models and coefficients of constant/interactionProperties; the library's rig,
+// headOnCollision.H) with the time step the solver's advisor gives at that impact speed
+// (timeStepAdvisor.H with the controlDict's cRayleigh and stepsPerContact, i.e. `deltaT
+// auto`), and writes beside it
 //   e_ODE     the GSL integration of the collision ODE (restitution.H), the accurate value
 //   e_series  1 + sum_k h_k b^(k/2), b = beta v^(1/5), with the h_k known here (h1..h8:
 //             exact C1, C2 and the paper's Eq 8c; restitutionSeries.H)

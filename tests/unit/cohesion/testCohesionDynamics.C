@@ -33,7 +33,7 @@ scalar kinetic(const ParticleCloud& c)
 }
 
 // K + U_LJ + Hertz elastic by brute force over all pairs (no walls in range).
-scalar totalEnergy(const ParticleCloud& c, const PairCoefficients& k, const LennardJonesGap& lj, scalar eps)
+scalar totalEnergy(const ParticleCloud& c, const HertzViscoelastic::Coeffs& k, const LennardJonesGap& lj, scalar eps)
 {
     scalar U = kinetic(c);
     for (std::size_t i = 0; i < c.size(); ++i)
@@ -64,7 +64,7 @@ BoundPairRun boundPair(int interval, LennardJonesGap::UpdateMode mode, int steps
     addSphere(c, vector(L / 2 - 0.65 * (R1 + R2), L / 2, L / 2), R1, vector(0, 1e-3, 0));
     addSphere(c, vector(L / 2 + 0.65 * (R1 + R2), L / 2, L / 2), R2);
     setMass(c);
-    const PairCoefficients k = coefficients(0, 0);
+    const HertzViscoelastic::Coeffs k = hertz(0);
     CohesionSetup cs = ljSetup(eps);
     cs.model.updateInterval = interval;
     cs.model.updateMode = mode;
@@ -73,7 +73,7 @@ BoundPairRun boundPair(int interval, LennardJonesGap::UpdateMode mode, int steps
     const scalar dt = HertzViscoelastic::contactTime(k.E, R1 * R2 / (R1 + R2), mEff, vIn) / 100;
     StepperSettings st;
     st.skin = 0.2 * R1;
-    Stepper<Frictionless> s(Frictionless(), table(k), box(L), vector::Zero(), st, c, &cs);
+    Stepper<Frictionless> s(Frictionless(), table<Frictionless>({k, {}, {}}), box(L), vector::Zero(), st, c, &cs);
     s.initialise(c, 0, dt, false);
     const scalar E0 = totalEnergy(c, k, cs.model, eps);
     BoundPairRun out;
@@ -125,7 +125,7 @@ TEST(CohesionDynamics, WallAttractionUsesEqualSphereImage)
     for (bool walls : {false, true})
     {
         cs.model.walls = walls;
-        Stepper<Frictionless> s(Frictionless(), table(coefficients(0, 0)), box(L), vector::Zero(), st, c, &cs);
+        Stepper<Frictionless> s(Frictionless(), table<Frictionless>({hertz(0), {}, {}}), box(L), vector::Zero(), st, c, &cs);
         ParticleCloud cc = c;
         s.initialise(cc, 0, 1e-9, false);
         const scalar expected = walls ? cs.model.force(h + R, 2 * R, eps) : 0;
@@ -162,7 +162,7 @@ TEST(CohesionDynamics, ThreadCountGivesIdenticalBits)
         st.nThreads = threads;
         st.parallelThreshold = 0; // exercise the threaded path even for a small scene
         st.resortInterval = 200;
-        Stepper<Frictionless> s(Frictionless(), table(coefficients(5e-9, 0)), box(L), vector(0, 0, -9.81), st, c, &cs);
+        Stepper<Frictionless> s(Frictionless(), table<Frictionless>({hertz(5e-9), {}, {}}), box(L), vector(0, 0, -9.81), st, c, &cs);
         s.initialise(c, 0, 2e-9, false);
         long active = 0;
         for (int n = 0; n < 1000; ++n)
@@ -183,22 +183,22 @@ TEST(CohesionDynamics, AdvisorAccountsForTheWell)
     const Material m = paperMaterial();
     const scalar R = 2e-6, v = 0.01;
     const std::vector<SpeciesProperties> species{{"small", R, m}};
-    const CoefficientTable t = table(coefficients(0, 0));
-    const TimeStepAdvice off = adviseTimeStep(species, t, true, v);
+    const Frictionless::Table t = table<Frictionless>({hertz(0), {}, {}});
+    const TimeStepAdvice off = adviseTimeStep(species, Frictionless(), t, true, v);
     EXPECT_FALSE(std::isfinite(off.cohesion));
     TimeStepAdvisorSettings s;
     s.cohesion = true;
     s.cohesionTable = ljSetup(1e-13).table; // a very deep well: it sets the speed and dt
-    const TimeStepAdvice on = adviseTimeStep(species, t, true, v, s);
+    const TimeStepAdvice on = adviseTimeStep(species, Frictionless(), t, true, v, s);
     const scalar mass = sphereMass(R), mEff = mass / 2, sumR = 2 * R;
     const scalar k = 72 * 1e-13 / (sumR * sumR);
     EXPECT_NEAR(on.cohesion, 2 * pi * std::sqrt(mEff / k) / 50, 1e-9 * on.cohesion); // walls off: the pair
     const scalar depth = s.cohesionModel.wellDepth(sumR, 1e-13);
     EXPECT_NEAR(on.cohesionSpeed, std::sqrt(2 * depth / mEff), 1e-9 * on.cohesionSpeed);
     const scalar vPair = std::sqrt(v * v + 2 * depth / mEff);
-    EXPECT_NEAR(on.hertz, std::min(HertzViscoelastic::contactTime(t.between(0, 0).E, R / 2, mEff, vPair),
-                                   HertzViscoelastic::contactTime(t.withWall(0).E, R, mass, v)) / 50,
-                1e-9 * on.hertz);
+    EXPECT_NEAR(on.contact, std::min(HertzViscoelastic::contactTime(t.between(0, 0).normal.E, R / 2, mEff, vPair),
+                                     HertzViscoelastic::contactTime(t.withWall(0).normal.E, R, mass, v)) / 50,
+                1e-9 * on.contact);
     EXPECT_LT(on.dtMax, off.dtMax);
 }
 
@@ -238,7 +238,7 @@ TEST(CohesionDynamics, RestartIsBitwiseIdenticalWithCohesion)
             const Box b = box(40e-6, true, 60e-6);
             const vector g(0, 0, -9.81);
             ParticleCloud full = column();
-            Stepper<Model> s(Model(), table(coefficients(5e-9, 0.3)), b, g, st, full, &cs);
+            Stepper<Model> s(Model(), table<Model>({hertz(5e-9), mindlin(0.3), {}}), b, g, st, full, &cs);
             s.initialise(full, 0, dt, false);
             for (int n = 0; n < 1500; ++n) s.step(full, dt);
             // restart at step 1500 (1500 % 3 == 0) or, for held, that is the only exact kind
@@ -247,7 +247,7 @@ TEST(CohesionDynamics, RestartIsBitwiseIdenticalWithCohesion)
             ParticleCloud saved = full;
             const ContactHistory h = s.exportHistory(full);
             for (int n = 0; n < 1000; ++n) s.step(full, dt);
-            Stepper<Model> r(Model(), table(coefficients(5e-9, 0.3)), b, g, st, saved, &cs);
+            Stepper<Model> r(Model(), table<Model>({hertz(5e-9), mindlin(0.3), {}}), b, g, st, saved, &cs);
             r.importHistory(h, saved);
             r.initialise(saved, restartStep, dt, true);
             for (int n = 0; n < 1000; ++n) r.step(saved, dt);

@@ -65,7 +65,8 @@ struct Pile
         cohesion.table.wall.assign(2, cc);
         StepperSettings st;
         st.skin = 0.4e-6;
-        stepper = std::make_unique<Stepper<Model>>(Model(), table(coefficients(5e-9, 0.3), 2), box, g, st, cloud, &cohesion);
+        stepper = std::make_unique<Stepper<Model>>(Model(), table<Model>({hertz(5e-9), mindlin(0.3), {}}, 2), box, g, st,
+                                                   cloud, &cohesion);
         stepper->initialise(cloud, 0, 2e-9, false);
     }
     FunctionObjectState runTimeState() const

@@ -15,25 +15,22 @@ namespace packFoam::test
 
 inline Material paperMaterial() { return Material{2500 / pi, 1e8, 0.3}; }
 
-inline PairCoefficients coefficients(scalar gammaN, scalar mu, scalar rolling = 0)
+// Each sub-model's parameters of a pair of the paper's material (Table 1).
+// Hertz: E of Eq 7 (pairMaterial.H), gammaN of Eq 3 [s].
+inline HertzViscoelastic::Coeffs hertz(scalar gammaN)
 {
     const Material m = paperMaterial();
-    PairCoefficients c;
-    c.E = pairModulus(m, m);
-    c.gammaN = gammaN;
-    c.mu = mu;
-    c.deltaMaxFactor = deltaMaxFactor(mu, m.xi);
-    c.rolling = rolling;
-    return c;
+    return {pairModulus(m, m), gammaN};
 }
 
-inline CoefficientTable table(const PairCoefficients& c, int nTypes = 1)
+// Mindlin-Deresiewicz: friction mu (Eq 5) and its deltaMax factor (Eq 8).
+inline MindlinDeresiewicz::Coeffs mindlin(scalar mu) { return {mu, deltaMaxFactor(mu, paperMaterial().xi)}; }
+
+// Every species pair and species-wall contact of nTypes species with the parameters c.
+template<class Model>
+typename Model::Table table(const typename Model::Coefficients& c, int nTypes = 1)
 {
-    CoefficientTable t;
-    t.nTypes = nTypes;
-    t.pair.assign(std::size_t(nTypes * nTypes), c);
-    t.wall.assign(std::size_t(nTypes), c);
-    return t;
+    return Model::Table::uniform(nTypes, c);
 }
 
 inline Box box(scalar L, bool walls = true, scalar H = -1)

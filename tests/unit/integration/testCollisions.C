@@ -1,7 +1,9 @@
-// Binary collisions against independent facts: the analytic elastic Hertz contact time
-// and peak overlap; e(v) against the GSL integration of the collision ODE (restitution.H)
-// for sphere-sphere and sphere-wall from 1e-3 to 1 m/s; second-order convergence in dt;
-// a 1 m/s head-on impact stays finite (a hard case).
+// Binary collisions (the library's rig, headOnCollision.H, as restitutionCurve runs them)
+// against independent facts: the analytic elastic Hertz contact time and peak overlap; e(v)
+// against the GSL integration of the collision ODE (restitution.H) for sphere-sphere and
+// sphere-wall from 1e-3 to 1 m/s; a 1 m/s head-on impact stays finite (a hard case); and
+// second-order convergence in dt (its own energy trace of one elastic collision).
+#include "headOnCollision.H"
 #include "scene.H"
 
 using namespace packFoam;
@@ -12,63 +14,18 @@ namespace
 
 using Frictionless = ContactModel<HertzViscoelastic, NoTangential, NoRolling>;
 
-struct Collision
+// Two spheres of radius R meet head-on at relative speed v, or (wall = true) one sphere meets
+// the xMin wall at v, in the library's collision rig (headOnCollision.H: the solver's
+// Stepper, no gravity), at stepsPerContact steps per elastic Hertz contact time.
+HeadOnResult collide(scalar R, scalar v, scalar gammaN, bool wall, scalar stepsPerContact)
 {
-    scalar contactTime = 0;
-    scalar peakOverlap = 0;
-    scalar reboundSpeed = 0; // relative normal speed after
-};
-
-// Two spheres of radius R approach head-on along x at relative speed v (no gravity);
-// or (wall = true) one sphere hits the xMin wall at speed v.
-Collision collide(scalar R, scalar v, scalar gammaN, bool wall, scalar stepsPerContact, bool noAttraction = true)
-{
-    const PairCoefficients c = coefficients(gammaN, 0);
-    const Box b = box(1e-3);
-    ParticleCloud cloud;
-    const scalar gap = 1e-3 * R;
-    if (wall)
-    {
-        addSphere(cloud, vector(R + gap, 5e-4, 5e-4), R, vector(-v, 0, 0));
-    }
-    else
-    {
-        addSphere(cloud, vector(5e-4 - R - gap / 2, 5e-4, 5e-4), R, vector(v / 2, 0, 0));
-        addSphere(cloud, vector(5e-4 + R + gap / 2, 5e-4, 5e-4), R, vector(-v / 2, 0, 0));
-    }
-    setMass(cloud);
+    const HertzViscoelastic::Coeffs c = hertz(gammaN);
     const scalar m = sphereMass(R);
     const scalar meff = wall ? m : m / 2, Reff = wall ? R : R / 2;
-    const scalar tc = HertzViscoelastic::contactTime(c.E, Reff, meff, v);
-    const scalar dt = tc / stepsPerContact;
-    Frictionless model;
-    model.normal.noAttraction = noAttraction;
-    StepperSettings st;
-    st.skin = 0.1 * R;
-    Stepper<Frictionless> stepper(model, table(c), b, vector::Zero(), st, cloud);
-    stepper.initialise(cloud, 0, dt, false);
-    Collision out;
-    bool inContact = false, done = false;
-    scalar tStart = 0, t = 0;
-    const scalar tEnd = gap / v * 2 + 4 * tc;
-    while (t < tEnd && !done)
-    {
-        stepper.step(cloud, dt);
-        t += dt;
-        const scalar overlap = wall ? R - cloud.position()[0].x()
-                                    : 2 * R - (cloud.position()[1] - cloud.position()[0]).norm();
-        if (overlap > 0 && !inContact) { inContact = true; tStart = t; }
-        if (inContact) out.peakOverlap = std::max(out.peakOverlap, overlap);
-        if (inContact && overlap <= 0)
-        {
-            out.contactTime = t - tStart;
-            done = true;
-        }
-    }
-    // Let any clamp-ended separation finish, then read the rebound speed.
-    for (int k = 0; k < 10; ++k) stepper.step(cloud, dt);
-    out.reboundSpeed = wall ? cloud.U()[0].x() : cloud.U()[1].x() - cloud.U()[0].x();
-    return out;
+    const scalar dt = HertzViscoelastic::contactTime(c.E, Reff, meff, v) / stepsPerContact;
+    const HeadOnSpecies species{{"s"}, {paperMaterial().rho}};
+    return headOnCollision(Frictionless(), table<Frictionless>({c, {}, {}}), species, 0, R, wall ? -1 : 0,
+                           wall ? 0 : R, v, dt);
 }
 
 } // namespace
@@ -76,23 +33,25 @@ Collision collide(scalar R, scalar v, scalar gammaN, bool wall, scalar stepsPerC
 TEST(Collisions, ElasticHertzContactTimeAndPeakOverlap)
 {
     const scalar R = 4e-6, v = 0.06;
-    const Collision c = collide(R, v, 0.0, false, 2000);
-    const PairCoefficients k = coefficients(0, 0);
+    const HeadOnResult c = collide(R, v, 0.0, false, 2000);
+    const HertzViscoelastic::Coeffs k = hertz(0);
     const scalar m = sphereMass(R);
     const scalar tcAnalytic = HertzViscoelastic::contactTime(k.E, R / 2, m / 2, v);
     const scalar dAnalytic = HertzViscoelastic::peakOverlap(k.E, R / 2, m / 2, v);
     // Independent check of the formula itself: 15/16 m v^2 / (E* sqrt(R)) with E* = E/2.
     EXPECT_NEAR(dAnalytic, std::pow(15.0 * (m / 2) * v * v / (16 * (k.E / 2) * std::sqrt(R / 2)), 0.4), 1e-20);
+    // The rig counts the step that parts too: 1/2000 above the time in overlap.
     EXPECT_NEAR(c.contactTime / tcAnalytic, 1.0, 2e-3);
     EXPECT_NEAR(c.peakOverlap / dAnalytic, 1.0, 1e-4);
-    EXPECT_NEAR(c.reboundSpeed / v, 1.0, 1e-6); // energy conserved
+    EXPECT_TRUE(c.separated);
+    EXPECT_NEAR(c.e, 1.0, 1e-6); // energy conserved
 }
 
 TEST(Collisions, RestitutionMatchesIndependentIntegration)
 {
     // The physical parameter set: gammaN such that e = 0.9 at 0.06 m/s for two 4 um spheres.
     const scalar R = 4e-6;
-    const PairCoefficients k = coefficients(0, 0);
+    const HertzViscoelastic::Coeffs k = hertz(0);
     const scalar m = sphereMass(R);
     const scalar gammaN = gammaNForRestitution(0.9, 0.06, k.E, R / 2, m / 2);
     for (const bool wall : {false, true})
@@ -101,8 +60,8 @@ TEST(Collisions, RestitutionMatchesIndependentIntegration)
         for (const scalar v : {1e-3, 1e-2, 0.1, 1.0})
         {
             const scalar expected = restitutionAtSpeed(gammaN, k.E, Reff, meff, v);
-            const Collision c = collide(R, v, gammaN, wall, 200);
-            EXPECT_NEAR(c.reboundSpeed / v, expected, 0.005 * expected)
+            const HeadOnResult c = collide(R, v, gammaN, wall, 200);
+            EXPECT_NEAR(c.e, expected, 0.005 * expected)
                 << (wall ? "wall" : "pair") << " v = " << v;
         }
     }
@@ -113,7 +72,7 @@ TEST(Collisions, SecondOrderConvergenceInDt)
     // Velocity Verlet is second order: the largest energy error (kinetic + Hertz elastic
     // 4/15 E sqrt(R) deltaN^(5/2)) during an elastic collision falls 4x per halving of dt.
     const scalar R = 4e-6, v = 0.06;
-    const PairCoefficients k = coefficients(0, 0);
+    const HertzViscoelastic::Coeffs k = hertz(0);
     const scalar m = sphereMass(R);
     const scalar tc = HertzViscoelastic::contactTime(k.E, R / 2, m / 2, v);
     std::vector<scalar> errors;
@@ -126,7 +85,7 @@ TEST(Collisions, SecondOrderConvergenceInDt)
         Frictionless model;
         StepperSettings st;
         st.skin = 0.1 * R;
-        Stepper<Frictionless> s(model, table(k), box(1e-3), vector::Zero(), st, cloud);
+        Stepper<Frictionless> s(model, table<Frictionless>({k, {}, {}}), box(1e-3), vector::Zero(), st, cloud);
         const scalar dt = tc / steps;
         s.initialise(cloud, 0, dt, false);
         const scalar E0 = 0.5 * m * v * v / 2;
@@ -152,9 +111,10 @@ TEST(Collisions, SecondOrderConvergenceInDt)
 TEST(Collisions, HardCaseHeadOnAtOneMetrePerSecondStaysFinite)
 {
     const scalar R = 2e-6;
-    const Collision c = collide(R, 1.0, 5e-9, false, 50);
-    EXPECT_TRUE(std::isfinite(c.reboundSpeed));
-    EXPECT_GT(c.reboundSpeed, 0);
-    EXPECT_LT(c.reboundSpeed, 1.0);
+    const HeadOnResult c = collide(R, 1.0, 5e-9, false, 50);
+    EXPECT_TRUE(c.separated);
+    EXPECT_TRUE(std::isfinite(c.e));
+    EXPECT_GT(c.e, 0);
+    EXPECT_LT(c.e, 1.0);
     EXPECT_LT(c.peakOverlap / R, 0.1);
 }

@@ -29,7 +29,7 @@ ParticleCloud gas(int n, scalar L, scalar R, scalar speed, unsigned seed)
     return c;
 }
 
-scalar elasticEnergy(const ParticleCloud& c, const PairCoefficients& k, const Box& b)
+scalar elasticEnergy(const ParticleCloud& c, const HertzViscoelastic::Coeffs& k, const Box& b)
 {
     scalar U = 0;
     for (std::size_t i = 0; i < c.size(); ++i)
@@ -62,13 +62,13 @@ TEST(Conservation, ElasticFrictionlessGasConservesEnergy)
     using Model = ContactModel<HertzViscoelastic, NoTangential, NoRolling>;
     const scalar R = 2e-6, L = 40e-6, v = 0.05;
     ParticleCloud c = gas(150, L, R, v, 7);
-    const PairCoefficients k = coefficients(0, 0);
+    const HertzViscoelastic::Coeffs k = hertz(0);
     const Box b = box(L);
     const scalar dt = HertzViscoelastic::contactTime(k.E, R / 2, sphereMass(R) / 2, 3 * v) / 100;
     StepperSettings st;
     st.skin = 0.2 * R;
     st.resortInterval = 500;
-    Stepper<Model> s(Model(), table(k), b, vector::Zero(), st, c);
+    Stepper<Model> s(Model(), table<Model>({k, {}, {}}), b, vector::Zero(), st, c);
     s.initialise(c, 0, dt, false);
     const scalar E0 = kinetic(c) + elasticEnergy(c, k, b);
     scalar worst = 0;
@@ -89,13 +89,13 @@ TEST(Conservation, PeriodicBoxConservesMomentum)
     using Model = ContactModel<HertzViscoelastic, MindlinDeresiewicz, NoRolling>;
     const scalar R = 2e-6, L = 30e-6, v = 0.05;
     ParticleCloud c = gas(120, L, R, v, 11);
-    const PairCoefficients k = coefficients(1e-8, 0.3);
+    const HertzViscoelastic::Coeffs k = hertz(1e-8);
     const Box b = box(L, false);
     const scalar dt = HertzViscoelastic::contactTime(k.E, R / 2, sphereMass(R) / 2, 3 * v) / 60;
     StepperSettings st;
     st.skin = 0.2 * R;
     st.resortInterval = 300;
-    Stepper<Model> s(Model(), table(k), b, vector::Zero(), st, c);
+    Stepper<Model> s(Model(), table<Model>({k, mindlin(0.3), {}}), b, vector::Zero(), st, c);
     s.initialise(c, 0, dt, false);
     auto momentum = [&] {
         vector P = vector::Zero();

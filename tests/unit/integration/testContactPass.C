@@ -48,14 +48,12 @@ Scene makeScene(int n, scalar height, unsigned seed)
                             1e3 * vector(nd(rng), nd(rng), nd(rng)));
     }
     s.cloud.setMassFromDensity({paperMaterial().rho, 2 * paperMaterial().rho});
-    CoefficientTable flat;
-    flat.nTypes = 2;
-    flat.pair.resize(4);
-    flat.pair[0] = coefficients(5e-9, 0.3, 0.002);
-    flat.pair[1] = flat.pair[2] = coefficients(3e-9, 0.5, 0.004);
-    flat.pair[3] = coefficients(1e-9, 0.2, 0.001);
-    flat.wall = {flat.pair[0], flat.pair[3]};
-    s.coeffs = fromFlat<Model>(flat);
+    s.coeffs.nTypes = 2;
+    s.coeffs.pair.resize(4);
+    s.coeffs.pair[0] = {hertz(5e-9), mindlin(0.3), {0.002}};
+    s.coeffs.pair[1] = s.coeffs.pair[2] = {hertz(3e-9), mindlin(0.5), {0.004}};
+    s.coeffs.pair[3] = {hertz(1e-9), mindlin(0.2), {0.001}};
+    s.coeffs.wall = {s.coeffs.pair[0], s.coeffs.pair[3]};
     return s;
 }
 

@@ -24,18 +24,18 @@ struct Floor
     std::unique_ptr<Stepper<Model>> stepper;
     scalar dt;
 
-    Floor(const Model& model, const PairCoefficients& c, const vector& gravity, const vector& U, const vector& omega)
+    Floor(const Model& model, const typename Model::Coefficients& c, const vector& gravity, const vector& U, const vector& omega)
     {
         const Box b = box(2e-3, true, 1e-4);
         // Start at the static overlap of the sphere's weight: m g = 2/3 E sqrt(R) d^(3/2).
         const scalar m = sphereMass(R);
-        const scalar d = std::pow(1.5 * m * gravity.norm() / (c.E * std::sqrt(R)), 2.0 / 3.0);
+        const scalar d = std::pow(1.5 * m * gravity.norm() / (c.normal.E * std::sqrt(R)), 2.0 / 3.0);
         addSphere(cloud, vector(1e-4, 1e-3, R - d), R, U, omega);
         setMass(cloud);
         dt = 1e-8;
         StepperSettings st;
         st.skin = 0.1 * R;
-        stepper = std::make_unique<Stepper<Model>>(model, table(c), b, gravity, st, cloud);
+        stepper = std::make_unique<Stepper<Model>>(model, table<Model>(c), b, gravity, st, cloud);
         stepper->initialise(cloud, 0, dt, false);
     }
     void run(scalar time)
@@ -48,8 +48,7 @@ struct Floor
 // Damping to quench the bounce: e ~ 0.5 at 1 mm/s.
 scalar dampedGammaN()
 {
-    const PairCoefficients k = coefficients(0, 0.3);
-    return gammaNForRestitution(0.5, 1e-3, k.E, R, sphereMass(R));
+    return gammaNForRestitution(0.5, 1e-3, hertz(0).E, R, sphereMass(R));
 }
 } // namespace
 
@@ -57,7 +56,7 @@ TEST(Friction, SlidingToRollingAtFiveSevenths)
 {
     using Model = ContactModel<HertzViscoelastic, MindlinDeresiewicz, NoRolling>;
     const scalar mu = 0.3, v0 = 2e-3;
-    Floor<Model> f(Model(), coefficients(dampedGammaN(), mu), vector(0, 0, -g0), vector(v0, 0, 0), vector::Zero());
+    Floor<Model> f(Model(), {hertz(dampedGammaN()), mindlin(mu), {}}, vector(0, 0, -g0), vector(v0, 0, 0), vector::Zero());
     const scalar tRoll = 2 * v0 / (7 * mu * g0);
     // Find when the contact point stops slipping: v - omega_y R -> 0.
     scalar tStick = -1, t = 0;
@@ -82,7 +81,7 @@ TEST(Friction, StaticFrictionOnInclineBelowAndAboveAtanMu)
     {
         const scalar theta = std::atan(mu) + dTheta;
         const vector gravity(g0 * std::sin(theta), 0, -g0 * std::cos(theta));
-        Floor<Model> f(Model(), coefficients(dampedGammaN(), mu, muR), gravity, vector::Zero(), vector::Zero());
+        Floor<Model> f(Model(), {hertz(dampedGammaN()), mindlin(mu), {muR}}, gravity, vector::Zero(), vector::Zero());
         f.run(2e-4); // settle the start
         const scalar x0 = f.cloud.position()[0].x(), v0 = f.cloud.U()[0].x();
         const scalar T = 5e-4;
@@ -105,7 +104,7 @@ TEST(Friction, RollingResistanceDecelerationIsFiveSeventhsMuRG)
 {
     using Model = ContactModel<HertzViscoelastic, MindlinDeresiewicz, ConstantTorqueRolling>;
     const scalar mu = 0.3, muR = 0.002, v0 = 1e-3;
-    Floor<Model> f(Model(), coefficients(dampedGammaN(), mu, muR), vector(0, 0, -g0), vector(v0, 0, 0),
+    Floor<Model> f(Model(), {hertz(dampedGammaN()), mindlin(mu), {muR}}, vector(0, 0, -g0), vector(v0, 0, 0),
                    vector(0, v0 / R, 0));
     f.run(1e-4);
     const scalar t1 = 1e-4, v1 = f.cloud.U()[0].x();
@@ -118,7 +117,6 @@ TEST(Friction, RollingResistanceDecelerationIsFiveSeventhsMuRG)
 TEST(Friction, RigidlyRotatingPairHasNoSpuriousTangentialForce)
 {
     using Model = ContactModel<HertzViscoelastic, MindlinDeresiewicz, NoRolling>;
-    const PairCoefficients c = coefficients(0, 0.3);
     ParticleCloud cloud;
     const vector centre(5e-4, 5e-4, 5e-4);
     const vector W(0, 0, 50.0); // rad/s about z through the centre
@@ -129,7 +127,7 @@ TEST(Friction, RigidlyRotatingPairHasNoSpuriousTangentialForce)
     setMass(cloud);
     StepperSettings st;
     st.skin = 0.1 * R;
-    Stepper<Model> s(Model(), table(c), box(1e-3), vector::Zero(), st, cloud);
+    Stepper<Model> s(Model(), table<Model>({hertz(0), mindlin(0.3), {}}), box(1e-3), vector::Zero(), st, cloud);
     const scalar dt = 1e-9;
     s.initialise(cloud, 0, dt, false);
     scalar maxRatio = 0;

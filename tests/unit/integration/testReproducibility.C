@@ -48,7 +48,7 @@ struct PileRun
         st.resortInterval = 400;
         st.nThreads = threads;
         st.parallelThreshold = 0; // exercise the threaded path even for a small scene
-        s = std::make_unique<Stepper<Model>>(Model(), table(coefficients(5e-9, 0.3, 0.002)),
+        s = std::make_unique<Stepper<Model>>(Model(), table<Model>({hertz(5e-9), mindlin(0.3), {0.002}}),
                                               box(40e-6, true, 60e-6), vector(0, 0, -9.81), st, cloud);
         if (h) s->importHistory(*h, cloud);
         s->initialise(cloud, startStep, dt, forcesKnown);

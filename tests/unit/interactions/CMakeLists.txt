@@ -1,7 +1,6 @@
-# Every test*.C here (a model's test is its file: no list to extend). The collision rig of
-# restitutionCurve (headOnCollision.H, the solver's Stepper) is under test too.
+# Every test*.C here (a model's test is its file: no list to extend). The collision rig
+# (headOnCollision.H, libsrc/integration: the solver's Stepper) is under test too.
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test*.C)
 packfoam_add_unit_test(testInteractions
   SOURCES ${_sources}
   LIBS packFoamInteractions packFoamIntegration)
-target_include_directories(testInteractions PRIVATE ${PROJECT_SOURCE_DIR}/applications/utilities/restitutionCurve)

@@ -183,8 +183,8 @@ TEST(HookeSpringDashpot, TimeStepAdvisorTakesItsContactTimeAndDampingLimit)
     // Speed-independent: the smallest contact time is the sphere-sphere pair's tc (m/2 < m).
     const Oscillator pair(c.kn, c.gamman, m / 2), wall(w.kn, w.gamman, m);
     const scalar expected = std::min(pair.contactTime(), wall.contactTime()) / st.stepsPerContact;
-    EXPECT_NEAR(slow.hertz, expected, 1e-12 * expected);
-    EXPECT_EQ(slow.hertz, fast.hertz);
+    EXPECT_NEAR(slow.contact, expected, 1e-12 * expected);
+    EXPECT_EQ(slow.contact, fast.contact);
     EXPECT_NEAR(pair.contactTime(), tcTarget, 1e-12 * tcTarget);
     // Damping: 2/omega0 (sqrt(1 + zeta^2) - zeta), zeta = beta / omega0, smallest over the pairs.
     auto dampingLimit = [](const Oscillator& o) {
@@ -193,7 +193,7 @@ TEST(HookeSpringDashpot, TimeStepAdvisorTakesItsContactTimeAndDampingLimit)
     };
     const scalar damping = std::min(dampingLimit(pair), dampingLimit(wall));
     EXPECT_NEAR(slow.damping, damping, 1e-9 * damping);
-    EXPECT_EQ(slow.dtMax, slow.hertz);
+    EXPECT_EQ(slow.dtMax, slow.contact);
     EXPECT_NE(slow.limitedBy.find("hooke contact time"), std::string::npos) << slow.limitedBy;
     EXPECT_NE(slow.report().find("hooke contact"), std::string::npos);
 }

@@ -1,4 +1,4 @@
-// restitutionCurve's collision (headOnCollision.H: the case's contact models through the
+// restitutionCurve's collision rig (headOnCollision.H: the case's contact models through the
 // solver's Stepper, dt from the advisor at the impact speed) against independent values:
 // the GSL integration of the collision ODE (restitution.H) within 0.5% from 1e-3 to 1 m/s
 // for sphere-sphere (like and unlike species) and sphere-wall, and the series (h1..h8)
@@ -31,7 +31,7 @@ TEST(HeadOnCollision, RestitutionMatchesOdeAndSeries)
     using Model = ContactModel<HertzViscoelastic, MindlinDeresiewicz, ConstantTorqueRolling>;
     const Model model{std::get<HertzViscoelastic>(props.normal()), std::get<MindlinDeresiewicz>(props.tangential()),
                       std::get<ConstantTorqueRolling>(props.rolling())};
-    const CoefficientTable& table = props.coefficients();
+    const Model::Table table = props.contactTable<Model>();
 
     struct Case { int i, j; };
     for (const Case pc : {Case{0, 0}, Case{0, 1}, Case{1, -1}})
@@ -41,15 +41,15 @@ TEST(HeadOnCollision, RestitutionMatchesOdeAndSeries)
         const scalar mi = species.rho[0] * 4.0 / 3.0 * pi * Ri * Ri * Ri;
         const scalar mj = wall ? 0 : species.rho[0] * 4.0 / 3.0 * pi * Rj * Rj * Rj;
         const scalar Reff = wall ? Ri : Ri * Rj / (Ri + Rj), meff = wall ? mi : mi * mj / (mi + mj);
-        const PairCoefficients& c = wall ? table.withWall(pc.i) : table.between(pc.i, pc.j);
-        const scalar beta = restitutionBeta(c.gammaN, c.E, Reff, meff);
+        const Model::Coefficients& c = wall ? table.withWall(pc.i) : table.between(pc.i, pc.j);
+        const scalar beta = restitutionBeta(c.normal.gammaN, c.normal.E, Reff, meff);
         if (pc.i == 0 && pc.j == 0)
         {
             EXPECT_NEAR(beta, 0.12, 1e-9); // the calibration asked for
         }
         for (const scalar v : {1e-3, 1e-2, 0.1, 1.0})
         {
-            const scalar dt = adviseTimeStep(props.species(), table, true, v).dtMax;
+            const scalar dt = adviseTimeStep(props.species(), model, table, true, v).dtMax;
             const HeadOnResult r = headOnCollision(model, table, species, pc.i, Ri, pc.j, Rj, v, dt);
             ASSERT_TRUE(r.separated);
             const scalar b = beta * std::pow(v, 0.2);

@@ -1,16 +1,15 @@
-// One head-on collision run through the solver's own machinery: the case's contact model
-// (any ContactModel<Normal, Tangential, Rolling> from modelRegistry.H), its coefficient
-// table, the Stepper (velocity Verlet, velocityVerlet.H, with the neighbour list and wall
+// One head-on collision run through the solver's own machinery: a contact model (any
+// ContactModel<Normal, Tangential, Rolling> from modelRegistry.H) and its own parameter table
+// (ContactModel::Table), the Stepper (velocity Verlet, velocityVerlet.H, with the neighbour list and wall
 // contacts of stepper.H), no gravity. Two spheres of species typeI, typeJ meet along x at
 // relative speed v (Eq 8b), or (typeJ < 0) one sphere meets the box's xMin wall at v. They
 // start a few steps apart; the run ends a few steps after the surfaces part, and
 //   e = -(vij . n)_after / (vij . n)_before            (Eq 8a)
 // The time step is given (restitutionCurve takes the advisor's value at this v, as
-// `deltaT auto` would). Units: SI.
+// `deltaT auto` would). The rig of restitutionCurve and of the collision tests. Units: SI.
 #pragma once
 
 #include "box.H"
-#include "flatCoefficients.H"
 #include "particleCloud.H"
 #include "stepper.H"
 
@@ -30,9 +29,10 @@ struct HeadOnSpecies
 struct HeadOnResult
 {
     scalar e = 0;           // restitution coefficient
-    scalar contactTime = 0; // from first overlap to separation [s]
-    long contactSteps = 0;
+    scalar contactTime = 0; // contactSteps dt [s]
+    long contactSteps = 0;  // from the first step in overlap to the step that parts, both counted
     long steps = 0;
+    scalar peakOverlap = 0; // largest overlap deltaN during the contact [m]
     bool separated = false; // false: the pair stuck (e reported as 0)
 };
 
@@ -87,6 +87,7 @@ HeadOnResult headOnCollision(const Model& model, const typename Model::Table& co
         if (inContact && partedAt < 0)
         {
             ++r.contactSteps;
+            r.peakOverlap = std::max(r.peakOverlap, d);
             if (d <= 0) { partedAt = k; r.separated = true; }
         }
         if (partedAt >= 0 && k >= partedAt + 3) break;
@@ -95,14 +96,6 @@ HeadOnResult headOnCollision(const Model& model, const typename Model::Table& co
     r.contactTime = scalar(r.contactSteps) * dt;
     r.e = r.separated ? -approachSpeed() / v : 0;
     return r;
-}
-
-// Flat Hertz-Mindlin coefficients (flatCoefficients.H).
-template<class Model>
-HeadOnResult headOnCollision(const Model& model, const CoefficientTable& coeffs, const HeadOnSpecies& species,
-                             int typeI, scalar Ri, int typeJ, scalar Rj, scalar v, scalar dt)
-{
-    return headOnCollision(model, fromFlat<Model>(coeffs), species, typeI, Ri, typeJ, Rj, v, dt);
 }
 
 } // namespace packFoam
