@@ -34,15 +34,10 @@ namespace packFoam
 inline std::vector<scalar> coordination(const ParticleCloud& c, const NeighbourList& list)
 {
     std::vector<scalar> z(c.size(), 0);
-    for (std::size_t i = 0; i < c.size(); ++i)
-        for (int k = list.offset()[i]; k < list.offset()[i + 1]; ++k)
-        {
-            const std::size_t j = std::size_t(list.partner()[std::size_t(k)]);
-            vector d = c.position()[i] - c.position()[j];
-            if (list.hasShift()) d -= list.shift()[std::size_t(k)];
-            const scalar s = c.radius()[i] + c.radius()[j];
-            if (d.squaredNorm() < s * s) { z[i] += 1; z[j] += 1; }
-        }
+    forEachListedPair(c, list, [&](std::size_t i, std::size_t j, std::size_t, const vector&, scalar r2) {
+        const scalar s = c.radius()[i] + c.radius()[j];
+        if (r2 < s * s) { z[i] += 1; z[j] += 1; }
+    });
     return z;
 }
 
