@@ -119,6 +119,13 @@ void argList::parse(const std::vector<std::string>& args)
         std::string name = a.substr(a[1] == '-' ? 2 : 1);
         if (name == "h" || name == "doc") name = "help";
         const Option* opt = findOption(name);
+        if (!opt && name == "parallel")
+            throw FatalError("option '" + a + "' of " + executable_
+                             + ": MPI domain decomposition is not available yet in packFoam; every "
+                               "application runs as one process.\n"
+                               "Instead: threads (OpenMP) share one case's work, set by nThreads in the "
+                               "solver sub-dictionary of system/controlDict (solver { nThreads 8; }, 0: "
+                               "OMP_NUM_THREADS or all cores); run many cases at once with packSweep.");
         if (!opt)
         {
             const std::string near = nearestWord(name, optionNames());

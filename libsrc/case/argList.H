@@ -10,6 +10,8 @@
 //   -help                print the usage table and exit
 // and registers its own with addBoolOption / addOption / addArgument before parse().
 // An unknown option is a FatalError naming it and the nearest registered option.
+// -parallel (OpenFOAM's MPI run) is a FatalError saying that there is no domain decomposition
+// yet and what to use instead (solver { nThreads N; } in controlDict, packSweep for many cases).
 // Times in option values are in seconds (SI), as everywhere in packFoam.
 #pragma once
 

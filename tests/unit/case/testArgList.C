@@ -80,6 +80,24 @@ TEST(ArgList, UnknownOptionSuggestsNearest)
     EXPECT_NE(errorOf(b, {"-latesttime"}).find("-latestTime"), std::string::npos);
 }
 
+// Fact: -parallel (OpenFOAM's MPI run) is refused by every application with what to use
+// instead: no domain decomposition yet, the nThreads key of controlDict's solver dictionary
+// for threads, packSweep for many cases.
+TEST(ArgList, ParallelSaysNoDecompositionAndWhatToUse)
+{
+    for (const std::string app : {"packFoam", "initPack", "postRDF", "packDict"})
+    {
+        argList a(app);
+        const std::string msg = errorOf(a, {"-parallel"});
+        EXPECT_NE(msg.find("'-parallel'"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("MPI domain decomposition is not available"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("nThreads"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("solver"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("packSweep"), std::string::npos) << msg;
+        EXPECT_EQ(msg.find("did you mean"), std::string::npos) << msg;
+    }
+}
+
 // Fact: a value option without its value, a wrong argument count, a missing -case
 // directory and a non-numeric number are errors.
 TEST(ArgList, OtherErrors)
