@@ -337,9 +337,8 @@ int main(int argc, char* argv[])
     argList args("packDict", "Reads, queries and edits an OpenFOAM-format dictionary");
     args.noTimeOptions();
     args.removeOption("noFunctionObjects");
-    args.removeOption("case");
     args.noBanner();
-    args.addArgument("FILE", "the dictionary file");
+    args.addArgument("FILE", "the dictionary file (relative to the -case directory if one is given)");
     args.addOption("entry", "KEY", "the entry to act on; scoped as a/b or a.b");
     args.addBoolOption("value", "print the value only (with -entry)");
     args.addBoolOption("keywords", "list the keywords (of -entry's sub-dictionary)");
@@ -349,10 +348,17 @@ int main(int argc, char* argv[])
     args.addBoolOption("remove", "remove an entry (with -entry)");
     args.addBoolOption("expand", "print the dictionary with macros and includes expanded");
     args.addNote("Edits are written back atomically with the file's FoamFile header;\n"
-                 "-dry-run checks an edit and prints the result instead of writing it.");
+                 "-dry-run checks an edit and prints the result instead of writing it.\n"
+                 "-case DIR: a relative FILE is read in DIR, as OpenFOAM's foamDictionary does "
+                 "(packDict -case run/c1 system/controlDict is run/c1/system/controlDict); an absolute "
+                 "FILE is used as it is. Without -case, FILE is relative to the current directory.");
 
     return runApplication(args, argc, argv, [](const argList& args) {
-        const std::filesystem::path file = args.argument(0);
+        // -case DIR: a relative FILE is the case's file (DIR as spelled, so messages name
+        // the path the user would write).
+        const std::filesystem::path given = args.argument(0);
+        const std::filesystem::path file =
+            args.found("case") && given.is_relative() ? std::filesystem::path(args.get("case")) / given : given;
         Dictionary dict = Dictionary::readFile(file);
 
         const int edits = int(args.found("set")) + int(args.found("add")) + int(args.found("remove"));
