@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -153,7 +154,6 @@ int main(int argc, char* argv[])
                             "of plain tables");
     args.noTimeOptions();
     args.removeOption("noFunctionObjects");
-    args.removeOption("case");
     args.noBanner();
     args.addArgument("ACTION", "average | linear | stretched | amplitude");
     args.addOption("files", "'F1 F2 ...'", "input tables (rows concatenated in this order)");
@@ -172,7 +172,10 @@ int main(int argc, char* argv[])
                  "stretched: y0, B, alpha, their errors (same two conventions), chi2, nu, chi2_nu, Q = "
                  "gsl_cdf_chisq_Q(chi2, nu).\n"
                  "amplitude: delta-y hat = (y_max - y_min)/y_max x 100% over the selected rows.\n"
-                 "-dry-run reads and fits but writes no file. See doc/postFit.md.");
+                 "-dry-run reads and fits but writes no file.\n"
+                 "-case DIR: relative -files and -output are in DIR (as every utility reads and writes "
+                 "the case's files); absolute ones are used as they are. Without -case they are relative "
+                 "to the current directory. See doc/postFit.md.");
     return runApplication(args, argc, argv, [](const argList& args) {
         const std::string action = args.argument(0);
         bool known = false;
@@ -184,14 +187,22 @@ int main(int argc, char* argv[])
                              + "; valid: average linear stretched amplitude");
         }
         if (!args.found("x") || !args.found("y")) throw FatalError(action + " needs -x COLUMN and -y COLUMN");
+        // -case DIR: relative paths are the case's (DIR as spelled, so the output's comment
+        // and messages name the path the user would write).
+        auto inCase = [&args](const std::string& f) {
+            const std::filesystem::path p(f);
+            return args.found("case") && p.is_relative() ? (std::filesystem::path(args.get("case")) / p).string() : f;
+        };
         FitDataRequest req;
         req.files = splitWords(args.getOrDefault("files", ""));
+        for (std::string& f : req.files) f = inCase(f);
+        const std::string output = args.found("output") ? inCase(args.get("output")) : std::string();
         req.x = args.get("x");
         req.y = args.get("y");
         req.sigma = args.getOrDefault("sigma", "");
         req.group = args.getOrDefault("group", "");
         if (args.found("where")) parseWhere(args.get("where"), req.whereColumn, req.whereValue);
-        if (args.found("output")) checkOutputIsNotAnInput(args.get("output"), req.files);
+        if (args.found("output")) checkOutputIsNotAnInput(output, req.files);
         const FitData data = loadFitData(req);
 
         const Result r = action == "average"  ? average(data)
@@ -200,9 +211,9 @@ int main(int argc, char* argv[])
                                                  : amplitude(data);
         if (args.found("output"))
         {
-            if (!args.dryRun()) writeTable(args.get("output"), r.columns, r.rows, r.comment);
+            if (!args.dryRun()) writeTable(output, r.columns, r.rows, r.comment);
             std::cout << "postFit " << action << ": " << r.summary
-                      << (args.dryRun() ? " (-dry-run: nothing written)" : "; written to " + args.get("output")) << "\n";
+                      << (args.dryRun() ? " (-dry-run: nothing written)" : "; written to " + output) << "\n";
         }
         else
         {

@@ -21,6 +21,27 @@ case_packDictCaseRelativeFile()
     expectMessage "-case"
 }
 
+# postFit -case DIR: relative -files and -output are the case's.
+case_postFitCaseRelativeFiles()
+{
+    mkdir -p c/post
+    printf '# x [-] y [-]\n1 2\n2 4\n3 6.1\n' > c/post/t.dat
+    expectOk postFit linear -case c -files post/t.dat -x x -y y -output post/fit.dat
+    [ -f c/post/fit.dat ] || fail "postFit -case c -output post/fit.dat did not write c/post/fit.dat: $out"
+    [ ! -e post ] || fail "postFit -case wrote into the current directory"
+    expectMessage "c/post/fit.dat"
+    grep -q "c/post/t.dat" c/post/fit.dat || fail "the output does not name its input c/post/t.dat"
+    expectOk postFit linear -case c -files "$PWD/c/post/t.dat" -x x -y y
+    expectMessage "^# +a "
+    # The output that is an input is still refused through -case.
+    expectFail postFit linear -case c -files post/t.dat -x x -y y -output post/t.dat
+    expectMessage "overwrite the input"
+    expectFail postFit linear -case c -files nothere.dat -x x -y y
+    expectMessage "c/nothere.dat"
+    expectOk postFit -help
+    expectMessage "-case"
+}
+
 # -parallel: no MPI decomposition yet; every application says so and what to use instead.
 case_parallelRefusedWithAdvice()
 {
