@@ -37,6 +37,20 @@ int main(int argc, char* argv[])
     args.addBoolOption("postProcess", "run the function objects over saved time directories, do not solve");
     args.addOption("func", "NAME", "with -postProcess: only this controlDict functions entry (or function type)");
     return runApplication(args, argc, argv, [](const argList& args) {
+        // -time, -latestTime, -noZero and -func select what -postProcess processes; a run
+        // starts where controlDict says. Given without -postProcess they were ignored.
+        if (!args.found("postProcess"))
+        {
+            std::string given;
+            for (const char* o : {"time", "latestTime", "noZero", "func"})
+                if (args.found(o)) given += std::string(given.empty() ? "" : ", ") + "-" + o;
+            if (!given.empty())
+                throw FatalError(given + " without -postProcess: these select the saved times (and function "
+                                 "object) that 'packFoam -postProcess' processes, and do nothing for a run.\n"
+                                 "A run starts from system/controlDict's startFrom (latestTime, firstTime or "
+                                 "startTime with startTime) and goes to endTime: set those, or add -postProcess "
+                                 "to process saved times.");
+        }
         Time runTime(args, {"solver", "timeStepCheck"});
         const auto& caseDir = args.caseDir();
 

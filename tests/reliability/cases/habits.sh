@@ -53,3 +53,16 @@ case_parallelRefusedWithAdvice()
         expectMessage "-parallel" "MPI domain decomposition is not available" "nThreads" "packSweep"
     done
 }
+
+# -time, -latestTime, -noZero, -func without -postProcess: an error, not ignored; nothing run.
+case_timeSelectionNeedsPostProcess()
+{
+    tinyCaseWithZero c
+    local opt
+    for opt in "-time 0.005" "-latestTime" "-noZero" "-func phi"
+    do
+        # shellcheck disable=SC2086
+        refusedUnchanged c packFoam $opt
+        expectMessage "${opt%% *} without -postProcess" "-postProcess" "startFrom" "startTime"
+    done
+}
