@@ -23,6 +23,8 @@
 #include "runDem.H"
 
 #include <cmath>
+#include <string>
+#include <vector>
 #include <fstream>
 
 using namespace packFoam;
@@ -51,7 +53,35 @@ int main(int argc, char* argv[])
                                  "startTime with startTime) and goes to endTime: set those, or add -postProcess "
                                  "to process saved times.");
         }
-        Time runTime(args, {"solver", "timeStepCheck"});
+        // -postProcess processes the selected saved times, not controlDict's start time: Time's
+        // "Starting time loop at t = <startFrom's time>" line would name the wrong time, so it is
+        // left out there and the times processed are named instead.
+        const bool postProcess = args.found("postProcess");
+        Time runTime = [&] {
+            struct Quiet
+            {
+                bool on;
+                ~Quiet() { if (on) setInfoQuiet(false); }
+            } quiet{postProcess};
+            if (postProcess) setInfoQuiet(true);
+            return Time(args, {"solver", "timeStepCheck"});
+        }();
+        std::vector<TimeDir> processed;
+        if (postProcess)
+        {
+            processed = selectTimes(args);
+            std::string names;
+            for (std::size_t i = 0; i < processed.size(); ++i)
+                if (processed.size() <= 8 || i < 3 || i + 1 == processed.size())
+                    names += (processed.size() > 8 && i + 1 == processed.size() ? " ... " : " ") + processed[i].name;
+            Info() << "Create time\n\n"
+                   << "-postProcess: processing " << processed.size() << " time(s):"
+                   << (names.empty() ? std::string(" none") : names) << " s (selected by "
+                   << (args.found("latestTime") ? "-latestTime"
+                       : args.found("time")     ? "-time " + args.get("time")
+                                                : std::string("default: all times"))
+                   << (args.found("noZero") ? ", -noZero" : "") << ")\n" << std::endl;
+        }
         const auto& caseDir = args.caseDir();
 
         // -- The case ------------------------------------------------------------------
@@ -73,11 +103,11 @@ int main(int argc, char* argv[])
                << "\n" << interactions.describe();
 
         // -- After the fact: function objects over saved times ------------------------------
-        if (args.found("postProcess"))
+        if (postProcess)
         {
             FunctionObjectList list =
                 selectFunctionObjects(runTime.controlDict().findDict("functions"), args.getOrDefault("func", ""));
-            const std::vector<TimeDir> times = selectTimes(args);
+            const std::vector<TimeDir>& times = processed;
             // Cohesion after the fact: the solver's pass, handed to the function objects (they
             // hold no kernel).
             const CohesionEvaluator cohesion = [&](const ParticleCloud& c, const Box& b, const vector& g, CohesionField& f) {

@@ -66,3 +66,17 @@ case_timeSelectionNeedsPostProcess()
         expectMessage "${opt%% *} without -postProcess" "-postProcess" "startFrom" "startTime"
     done
 }
+
+# -postProcess -latestTime says which time it processes (the run's start line is controlDict's).
+case_postProcessNamesTheProcessedTime()
+{
+    tinyCaseWithZero c
+    (cd c && packFoam > log.packFoam 2>&1) || fail "packFoam failed: $(tail -5 c/log.packFoam)"
+    packDict c/system/controlDict -entry startFrom -set startTime > /dev/null || fail "startFrom"
+    expectOk bash -c 'cd c && packFoam -postProcess -latestTime'
+    expectMessage "processing 1 time\(s\): 2e-05 s \(selected by -latestTime\)" "^Create time"
+    # Not controlDict's start time (0 with startFrom startTime), which -postProcess does not use.
+    expectNoMessage "Starting time loop"
+    expectOk bash -c 'cd c && packFoam -postProcess -time 1e-05:'
+    expectMessage "processing 2 time\(s\): 1e-05 2e-05 s"
+}
