@@ -16,6 +16,7 @@
 #include "stepper.H"
 #include "vtkCloudWriter.H"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -190,12 +191,15 @@ int runDem(const Model& model, const typename Model::Table& table, Time& runTime
             const double rate = wall > 0 ? steps * particles / wall : 0;
             const double left = rate > 0 ? (runTime.endTime() - runTime.value()) / dt * particles / rate : 0;
             const long total = stats.contacts + stats.wallContacts;
-            std::printf("Time = %s\n    step %ld  deltaT %.4g s  contacts %ld (walls %ld, sliding %.1f%%)  "
+            // The percent of endTime reached (t / endTime; a restart's earlier part counts).
+            const double done = runTime.endTime() > 0 ? std::min(100.0, 100.0 * runTime.value() / runTime.endTime()) : 100.0;
+            std::printf("Time = %s  (%.1f %%)\n    step %ld  deltaT = %.4g s  contacts %ld (walls %ld, sliding %.1f%%)  "
                         "max overlap/R %.3g  K/Ug %.4g\n    %.3g particle-steps/s (%.3g us per particle-step)  "
                         "time left ~%s\n",
                         // a write time's name (precision raised if needed); otherwise the time at the
                         // case's timePrecision, so reports at odd times do not raise it
                         (runTime.writeTime() ? runTime.timeName() : runTime.timeName(runTime.value())).c_str(),
+                        done,
                         long(runTime.timeIndex()), dt, stats.contacts, stats.wallContacts,
                         total ? 100.0 * stats.sliding / total : 0.0, maxOverlapSinceCheck,
                         now.gravitational > 0 ? (now.translational + now.rotational) / now.gravitational : 0.0,

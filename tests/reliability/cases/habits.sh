@@ -80,3 +80,15 @@ case_postProcessNamesTheProcessedTime()
     expectOk bash -c 'cd c && packFoam -postProcess -time 1e-05:'
     expectMessage "processing 2 time\(s\): 1e-05 2e-05 s"
 }
+
+# The progress line: `deltaT = ` (foamLog's pattern) and the percent of endTime on `Time = `.
+case_progressLineForFoamLog()
+{
+    tinyCaseWithZero c
+    (cd c && packFoam > log.packFoam 2>&1) || fail "packFoam failed: $(tail -5 c/log.packFoam)"
+    out=$(cat c/log.packFoam)
+    expectMessage "^Time = 1e-05  \(50\.0 %\)$" "^Time = 2e-05  \(100\.0 %\)$" "deltaT = [0-9.e+-]+ s"
+    expectNoMessage "deltaT [0-9]"
+    # foamLog's deltaT key: the number after `deltaT = `.
+    [ "$(sed -n 's/.*deltaT = \([^ ]*\) s.*/\1/p' c/log.packFoam | head -1)" != "" ] || fail "no deltaT = value"
+}
