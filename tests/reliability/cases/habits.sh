@@ -92,3 +92,35 @@ case_progressLineForFoamLog()
     # foamLog's deltaT key: the number after `deltaT = `.
     [ "$(sed -n 's/.*deltaT = \([^ ]*\) s.*/\1/p' c/log.packFoam | head -1)" != "" ] || fail "no deltaT = value"
 }
+
+# Allclean from a plain shell (no etc/bashrc sourced), as Allrun: in a copy of the tree's
+# layout, each packFoam tutorial's Allclean removes the outputs.
+case_allcleanFromPlainShell()
+{
+    local t=tree d
+    mkdir -p "$t/bin" "$t/etc" "$t/tutorials"
+    cp -r "$src/bin/tools" "$t/bin/"
+    cp "$src/etc/bashrc" "$t/etc/"
+    cp -r "$src/tutorials/packFoam" "$src/tutorials/initPack" "$t/tutorials/"
+    for d in "$t"/tutorials/*/*/
+    do
+        mkdir -p "$d/0" "$d/1e-05" "$d/VTK" "$d/postProcessing/phi"
+        touch "$d/log.packFoam"
+        expectOk env -i PATH=/usr/bin:/bin HOME="$PWD" sh "$d/Allclean"
+        for f in 0 1e-05 VTK postProcessing log.packFoam
+        do
+            [ ! -e "$d/$f" ] || fail "$d/Allclean from a plain shell left $f: $out"
+        done
+        [ -d "$d/system" ] && [ -d "$d/constant" ] || fail "$d/Allclean removed system or constant"
+    done
+}
+
+# etc/bashrc puts platforms/bin (where Allwmake installs the executables) on PATH, not bin/.
+case_bashrcPath()
+{
+    expectOk env -i PATH=/usr/bin:/bin bash -c ". '$src/etc/bashrc' && echo \"\$PATH\""
+    expectMessage "^$src/platforms/bin:/usr/bin:/bin$"
+    # Sourced twice: platforms/bin once.
+    expectOk env -i PATH=/usr/bin:/bin bash -c ". '$src/etc/bashrc' && . '$src/etc/bashrc' && echo \"\$PATH\""
+    expectMessage "^$src/platforms/bin:/usr/bin:/bin$"
+}
