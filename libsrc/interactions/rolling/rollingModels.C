@@ -1,5 +1,6 @@
 #include "constantTorqueRolling.H"
 #include "dictionary.H"
+#include "pairParameter.H"
 #include "viscousRolling.H"
 
 #include <sstream>
@@ -39,8 +40,7 @@ void ConstantTorqueRolling::read(const Dictionary& coeffs, const ContactPairs&, 
 ConstantTorqueRolling::Coeffs ConstantTorqueRolling::coefficients(const ContactPair& p, const ContactPairs&, Notes&) const
 {
     Coeffs c;
-    c.muR = p.override ? p.override->getOrDefault<scalar>("muR", muR) : muR;
-    if (p.override && p.override->found("muR")) checkMuR(c.muR, *p.override);
+    c.muR = pairParameter(p, "muR", muR, checkMuR);
     return c;
 }
 
@@ -55,8 +55,7 @@ void ViscousRolling::read(const Dictionary& coeffs, const ContactPairs&, Notes&)
 ViscousRolling::Coeffs ViscousRolling::coefficients(const ContactPair& p, const ContactPairs&, Notes&) const
 {
     Coeffs c;
-    c.gammaR = p.override ? p.override->getOrDefault<scalar>("gammaR", gammaR) : gammaR;
-    if (p.override && p.override->found("gammaR")) checkGammaR(c.gammaR, *p.override);
+    c.gammaR = pairParameter(p, "gammaR", gammaR, checkGammaR);
     return c;
 }
 

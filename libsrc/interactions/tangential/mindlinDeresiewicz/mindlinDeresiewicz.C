@@ -1,6 +1,7 @@
 #include "mindlinDeresiewicz.H"
 #include "dictionary.H"
 #include "pairMaterial.H"
+#include "pairParameter.H"
 
 #include <sstream>
 
@@ -26,8 +27,7 @@ void MindlinDeresiewicz::read(const Dictionary& coeffs, const ContactPairs&, Not
 MindlinDeresiewicz::Coeffs MindlinDeresiewicz::coefficients(const ContactPair& p, const ContactPairs&, Notes&) const
 {
     Coeffs c;
-    c.mu = p.override ? p.override->getOrDefault<scalar>("mu", mu) : mu;
-    if (p.override && p.override->found("mu")) checkMu(c.mu, *p.override);
+    c.mu = pairParameter(p, "mu", mu, checkMu);
     c.deltaMaxFactor = deltaMaxFactor(c.mu, pairPoisson(*p.a, *p.b));
     return c;
 }
