@@ -1,5 +1,6 @@
 // The base of the run-time function objects (doc/functionObjects.md): sampling control,
-// the series file postProcessing/<name>/<startTime>/<name>.dat, the restart state; and the
+// the series file postProcessing/<name>/<startTime>/<name>.dat (or <name>.csv with
+// `format csv;`: one plain header row, comma-separated), the restart state; and the
 // state a sample reads. A function object only observes: it reads the particle state and
 // the solver's result types (contactStatistics.H, cohesionField.H), never a kernel.
 #pragma once
@@ -44,6 +45,13 @@ struct FunctionObjectState
 class FunctionObject
 {
 public:
+    // The series file's format: `dat` (tab-separated, `#` header lines naming the object,
+    // its settings and the columns) or `csv` (comma-separated, one header row of the column
+    // names, for pandas and spreadsheets).
+    enum class Format { dat, csv };
+    static const std::vector<std::string>& formatNames(); // {"dat", "csv"}
+
+    // Reads writeControl, writeInterval and format (default: dat, or the list's default).
     FunctionObject(std::string name, const Dictionary& dict);
     virtual ~FunctionObject() = default;
 
@@ -52,13 +60,19 @@ public:
 
     // Whether a sample falls on this step (after the step to timeIndex, time t, step dt).
     bool due(label timeIndex, scalar t, scalar dt);
-    // Open postProcessing/<name>/<startTimeName>/<name>.dat and write the header.
+    // Open postProcessing/<name>/<startTimeName>/<name>.dat (.csv) and write the header.
     // (fileStem replaces <name> in the file name, e.g. for after-the-fact output.)
     void open(const std::filesystem::path& caseDir, const std::string& startTimeName, const FunctionObjectState& s,
               const std::string& fileStem = "");
     // Compute and append one row at time t.
     void write(scalar t, const FunctionObjectState& s);
     const std::filesystem::path& file() const { return file_; }
+    Format format() const { return format_; }
+    // The `functions`-level default, for an entry that names no format itself.
+    void setDefaultFormat(Format f)
+    {
+        if (!formatGiven_) format_ = f;
+    }
 
     // For tests and post-processing: the values of one sample.
     virtual std::vector<scalar> values(const FunctionObjectState& s) = 0;
@@ -80,6 +94,8 @@ protected:
     label stepInterval_ = 1;
     scalar timeInterval_ = 0;
     label lastSlot_ = -1;
+    Format format_ = Format::dat;
+    bool formatGiven_ = false;
     std::filesystem::path file_;
     SeriesFile series_;
 };

@@ -8,6 +8,11 @@ namespace packFoam
 FunctionObjectList::FunctionObjectList(const Dictionary* functions)
 {
     if (!functions) return;
+    // `format csv;` beside the entries: the default of every entry that names none.
+    FunctionObject::Format format = FunctionObject::Format::dat;
+    if (functions->found("format") && !functions->isDict("format"))
+        format = functions->getWord("format", FunctionObject::formatNames()) == "csv" ? FunctionObject::Format::csv
+                                                                                  : FunctionObject::Format::dat;
     for (const auto& key : functions->keys())
     {
         if (!functions->isDict(key)) continue;
@@ -15,6 +20,7 @@ FunctionObjectList::FunctionObjectList(const Dictionary* functions)
         if (!d.getOrDefault<bool>("enabled", true)) { d.markRead(); continue; }
         if (d.found("libs")) (void)d.lookupEntry("libs"); // OpenFOAM's libs: nothing to load here
         objects_.push_back(newFunctionObject(key, d));
+        objects_.back()->setDefaultFormat(format);
         d.warnUnread();
     }
     due_.assign(objects_.size(), 0);

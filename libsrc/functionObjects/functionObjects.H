@@ -14,7 +14,11 @@
 // start time. A restart opens a new <startTime> folder, so nothing earlier is overwritten
 // (the restart's first row repeats the state the previous run wrote last).
 //
-// Common keys: type; enabled (default yes); writeControl timeStep | runTime (default
+// `format csv;` (in an entry, or beside the entries as the default of all) writes
+// <name>.csv instead: comma-separated, one plain header row of the column names, the same
+// numbers (for pandas and spreadsheets); `format dat;` is the default.
+//
+// Common keys: type; enabled (default yes); format dat | csv; writeControl timeStep | runTime (default
 // timeStep) with writeInterval in steps (default 1) or simulated seconds (unit words
 // allowed); a runTime sample is taken at the step nearest each multiple of the interval
 // (t = 0 origin, as Time's runTime write control, so a restart keeps the grid).

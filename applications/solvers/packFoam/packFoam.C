@@ -146,6 +146,11 @@ int main(int argc, char* argv[])
             return 0;
         }
         checkInitialOverlaps(cloud, box, controls.guards.maxOverlapRatio, runTime.startTimePath());
+        // Function objects (controlDict `functions`; off with -noFunctionObjects), read before
+        // anything is written: a bad entry is refused with the case untouched, and -dry-run
+        // checks them too.
+        FunctionObjectList functions(runTime.functionObjectsEnabled() ? runTime.controlDict().findDict("functions")
+                                                                      : nullptr);
         if (runTime.dryRun())
         {
             Info() << "\n-dry-run: case read and checked; nothing written.\nEnd\n";
@@ -159,7 +164,7 @@ int main(int argc, char* argv[])
 
         // -- Run with the selected contact models ----------------------------------------
         return withContactModel(interactions, [&](const auto& model, const auto& table) {
-            return runDem(model, table, runTime, box, gravity, interactions, controls, advice, state);
+            return runDem(model, table, runTime, box, gravity, interactions, controls, advice, state, functions);
         });
     });
 }

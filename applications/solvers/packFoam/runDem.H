@@ -69,7 +69,7 @@ inline TimeStepAdvisorSettings advisorSettingsFor(const SolverControls& controls
 template<class Model>
 int runDem(const Model& model, const typename Model::Table& table, Time& runTime, const Box& box, const vector& gravity,
            const InteractionProperties& interactions, const SolverControls& controls,
-           const TimeStepAdvice& /*advice*/, SolverState& state)
+           const TimeStepAdvice& /*advice*/, SolverState& state, FunctionObjectList& functions)
 {
     ParticleCloud& cloud = state.cloud;
     const auto caseDir = runTime.caseDir();
@@ -114,8 +114,7 @@ int runDem(const Model& model, const typename Model::Table& table, Time& runTime
     };
     if (vtk.steps().empty() || vtk.steps().back().time < runTime.value()) writeVtk();
 
-    // Function objects (controlDict `functions`; off with -noFunctionObjects).
-    FunctionObjectList functions(runTime.functionObjectsEnabled() ? runTime.controlDict().findDict("functions") : nullptr);
+    // Function objects: read by the caller (packFoam.C) before anything was written.
     auto functionState = [&](bool withStatistics) {
         FunctionObjectState s;
         s.cloud = &cloud;

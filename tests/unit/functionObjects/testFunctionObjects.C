@@ -207,6 +207,64 @@ TEST(FunctionObjects, UnknownTypeIsAnError)
     EXPECT_ANY_THROW(FunctionObjectList(d.findDict("functions")));
 }
 
+// format csv (per entry, or as the `functions` default): <name>.csv with one plain header
+// row and comma-separated rows holding the same numbers as the .dat; a bad format names the
+// valid choices.
+TEST(FunctionObjects, CsvFormatWritesTheSameRowsWithOneHeaderRow)
+{
+    const TemporaryCase scratch("functionObjects-csv");
+    const fs::path caseDir = scratch.path();
+    const Dictionary d = Dictionary::parse(R"(
+functions
+{
+    format csv;
+    zDat { type coordination; writeInterval 10; format dat; }
+    zCsv { type coordination; writeInterval 10; }
+}
+)");
+    Pile pile;
+    {
+        FunctionObjectList f(d.findDict("functions"));
+        ASSERT_EQ(f.size(), 2u);
+        EXPECT_EQ(f[0].format(), FunctionObject::Format::dat);
+        EXPECT_EQ(f[1].format(), FunctionObject::Format::csv);
+        f.start(caseDir, "0", 0, pile.runTimeState());
+        for (label n = 1; n <= 30; ++n)
+        {
+            pile.stepper->step(pile.cloud, 3e-7);
+            if (f.due(n, n * 3e-7, 3e-7)) f.execute(n * 3e-7, pile.runTimeState());
+        }
+    }
+    EXPECT_FALSE(fs::exists(caseDir / "postProcessing/zCsv/0/zCsv.dat"));
+    const auto dat = lines(caseDir / "postProcessing/zDat/0/zDat.dat");
+    const auto csv = lines(caseDir / "postProcessing/zCsv/0/zCsv.csv");
+    ASSERT_EQ(dat.size(), 3u + 4u);
+    ASSERT_EQ(csv.size(), 1u + 4u);
+    auto commas = [](std::string l) {
+        std::replace(l.begin(), l.end(), '\t', ',');
+        return l;
+    };
+    EXPECT_EQ(csv[0], commas(dat[2].substr(2))); // "# Time [s]\tz [-]..." without "# "
+    EXPECT_EQ(csv[0].rfind("Time [s],z [-],N [-],z_large-large [-]", 0), 0u);
+    for (std::size_t k = 1; k < csv.size(); ++k) EXPECT_EQ(csv[k], commas(dat[k + 2]));
+
+    const Dictionary bad = Dictionary::parse("functions { z { type coordination; format xlsx; } }");
+    try
+    {
+        FunctionObjectList f(bad.findDict("functions"));
+        ADD_FAILURE() << "format xlsx was accepted";
+    }
+    catch (const std::exception& e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("format"), std::string::npos) << what;
+        EXPECT_NE(what.find("xlsx"), std::string::npos) << what;
+        EXPECT_NE(what.find("dat"), std::string::npos) << what;
+        EXPECT_NE(what.find("csv"), std::string::npos) << what;
+    }
+    fs::remove_all(caseDir);
+}
+
 TEST(FunctionObjects, PostProcessOverTimeDirectoriesMatchesRunTime)
 {
     const TemporaryCase scratch("functionObjects-post");
