@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace packFoam
@@ -27,6 +28,33 @@ TimeOptions optionsFrom(const argList& args, const std::vector<std::string>& key
     return o;
 }
 
+const std::vector<std::string> stopAtNames{"endTime", "writeNow", "noWriteNow", "nextWrite"};
+
+Time::StopAt stopAtOf(const std::string& w)
+{
+    return w == "writeNow"   ? Time::StopAt::writeNow
+        : w == "noWriteNow"  ? Time::StopAt::noWriteNow
+        : w == "nextWrite"   ? Time::StopAt::nextWrite
+                             : Time::StopAt::endTime;
+}
+
+std::string nameOf(Time::StopAt s) { return stopAtNames[std::size_t(s)]; }
+
+// writeInterval of controlDict `d` for write control `wc` (checked as at start-up).
+scalar readWriteInterval(const Dictionary& d, Time::WriteControl wc)
+{
+    if (wc == Time::WriteControl::timeStep)
+    {
+        const scalar w = d.get<scalar>("writeInterval");
+        if (!(w >= 1) || w != std::floor(w))
+            d.fail("writeInterval", "writeControl timeStep needs a whole number of steps >= 1");
+        return w;
+    }
+    const scalar w = d.getDimensioned<scalar>("writeInterval", dimTime);
+    if (!(w > 0)) d.fail("writeInterval", "expected a positive interval in s");
+    return w;
+}
+
 } // namespace
 
 const std::vector<std::string>& Time::defaultKeysReadElsewhere()
@@ -34,7 +62,7 @@ const std::vector<std::string>& Time::defaultKeysReadElsewhere()
     static const std::vector<std::string> keys{
         "application", "functions", "timeStepCheck", "libs",
         // OpenFOAM keys that mean nothing to packFoam: accepted and ignored.
-        "runTimeModifiable", "writeCompression", "graphFormat", "maxCo", "maxDeltaT"};
+        "writeCompression", "graphFormat", "maxCo", "maxDeltaT"};
     return keys;
 }
 
@@ -52,6 +80,7 @@ Time::Time(const fs::path& caseDir, const TimeOptions& options)
     if (!fs::exists(file, ec))
         throw FatalError("cannot find " + file.string() + ": is " + caseDir_.string()
                          + " a case directory? (use -case DIR)");
+    controlDictStamp_ = controlDictStamp();
     controlDict_ = Dictionary::readFile(file);
     readControlDict(options.keysReadElsewhere);
     if (options.cleanStale) TimeDirWriter::cleanStale(caseDir_, dryRun_);
@@ -109,17 +138,7 @@ void Time::readControlDict(const std::vector<std::string>& keysReadElsewhere)
         : wc == "runTime"               ? WriteControl::runTime
         : wc == "adjustableRunTime"     ? WriteControl::adjustableRunTime
                                         : WriteControl::clockTime;
-    if (writeControl_ == WriteControl::timeStep)
-    {
-        writeInterval_ = d.get<scalar>("writeInterval");
-        if (!(writeInterval_ >= 1) || writeInterval_ != std::floor(writeInterval_))
-            d.fail("writeInterval", "writeControl timeStep needs a whole number of steps >= 1");
-    }
-    else
-    {
-        writeInterval_ = d.getDimensioned<scalar>("writeInterval", dimTime);
-        if (!(writeInterval_ > 0)) d.fail("writeInterval", "expected a positive interval in s");
-    }
+    writeInterval_ = readWriteInterval(d, writeControl_);
 
     purgeWrite_ = d.getOrDefault<label>("purgeWrite", 0);
     if (purgeWrite_ < 0) d.fail("purgeWrite", "expected 0 (keep all) or a positive count");
@@ -137,7 +156,8 @@ void Time::readControlDict(const std::vector<std::string>& keysReadElsewhere)
     timePrecision_ = d.getOrDefault<int>("timePrecision", 6);
     if (timePrecision_ < 1 || timePrecision_ > maxTimePrecision)
         d.fail("timePrecision", "expected 1 to 17 digits");
-    d.getWordOrDefault("stopAt", {"endTime"}, "endTime");
+    stopAt_ = stopAtOf(d.getWordOrDefault("stopAt", stopAtNames, "endTime"));
+    runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
 
     // Keys other parts of the application read: not typos.
     std::vector<std::string> later = defaultKeysReadElsewhere();
@@ -394,8 +414,122 @@ Time& Time::operator++()
         break;
     }
     }
-    if (!run()) writeTime_ = true; // the end of every run is written
+    applyStopAt();
+    // The end of every run is written (stopAt noWriteNow asks for the opposite).
+    if (!run() && stopAt_ != StopAt::noWriteNow) writeTime_ = true;
     return *this;
+}
+
+void Time::applyStopAt()
+{
+    if (!started_) return;
+    const scalar was = endTime_;
+    switch (stopAt_)
+    {
+    case StopAt::endTime: return;
+    case StopAt::writeNow: writeAndEnd(); break;
+    case StopAt::noWriteNow: endTime_ = value_; break;
+    case StopAt::nextWrite:
+        if (!writeTime_) return;
+        endTime_ = value_;
+        break;
+    }
+    if (stopAnnounced_) return;
+    stopAnnounced_ = true;
+    const std::string name = timeName(); // may print a precision message first
+    Info() << "stopAt " << nameOf(stopAt_) << " in " << (systemDir() / "controlDict").string() << ": the run ends at t = "
+           << name << " s" << (stopAt_ == StopAt::noWriteNow && !writeTime_ ? ", not written" : ", written")
+           << " (endTime was " << timeName(was) << " s)" << std::endl;
+}
+
+Time::FileStamp Time::controlDictStamp() const
+{
+    struct stat st{};
+    FileStamp f;
+    if (::stat((systemDir() / "controlDict").c_str(), &st) != 0) return f;
+    f.mtime = (long long)st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec;
+    f.size = (long long)st.st_size;
+    f.inode = (long long)st.st_ino;
+    return f;
+}
+
+bool Time::readModifiedControlDict()
+{
+    if (!runTimeModifiable_) return false;
+    const FileStamp now = controlDictStamp();
+    if (now == controlDictStamp_ || now.size < 0) return false; // unchanged, or gone (being replaced)
+    controlDictStamp_ = now;
+    const fs::path file = systemDir() / "controlDict";
+    StopAt stopAt = stopAt_;
+    scalar endTime = endTime_, writeInterval = writeInterval_;
+    bool modifiable = true;
+    std::string writeControl;
+    try
+    {
+        const Dictionary d = Dictionary::readFile(file);
+        stopAt = stopAtOf(d.getWordOrDefault("stopAt", stopAtNames, "endTime"));
+        endTime = d.getDimensioned<scalar>("endTime", dimTime);
+        if (!std::isfinite(endTime)) d.fail("endTime", "endTime must be a finite time in s");
+        writeControl = d.getWordOrDefault(
+            "writeControl", {"timeStep", "runTime", "adjustableRunTime", "clockTime"}, "timeStep");
+        writeInterval = readWriteInterval(d, writeControl_);
+        modifiable = d.getOrDefault<bool>("runTimeModifiable", true);
+    }
+    catch (const std::exception& e)
+    {
+        warning(file.string() + " was modified during the run but cannot be read; the run goes on with the settings "
+                "it had (stopAt " + nameOf(stopAt_) + ", endTime " + timeName(endTime_) + " s). Correct the file and "
+                "save it again.\n" + e.what());
+        return false;
+    }
+
+    std::ostringstream changes;
+    const std::string wasWriteControl = writeControl_ == WriteControl::timeStep ? "timeStep"
+        : writeControl_ == WriteControl::runTime                                ? "runTime"
+        : writeControl_ == WriteControl::adjustableRunTime                      ? "adjustableRunTime"
+                                                                                : "clockTime";
+    if (writeControl != wasWriteControl)
+        changes << "\n    writeControl " << writeControl << " not applied during a run (stays " << wasWriteControl
+                << "; a restart applies it)";
+    bool changed = false;
+    if (endTime != endTime_)
+    {
+        changes << "\n    endTime " << timeName(endTime) << " s (was " << timeName(endTime_) << " s)";
+        endTime_ = endTime;
+        changed = true;
+    }
+    if (writeInterval != writeInterval_)
+    {
+        changes << "\n    writeInterval " << writeInterval << " (was " << writeInterval_ << ")";
+        writeInterval_ = writeInterval;
+        // The next write is at the next multiple of the new interval.
+        if (writeControl_ == WriteControl::runTime || writeControl_ == WriteControl::adjustableRunTime)
+            writeIndex_ = runTimeWriteIndex(value_, started_ ? deltaTStep_ : deltaTTarget_);
+        else if (writeControl_ == WriteControl::clockTime)
+            writeIndex_ = label(std::floor(elapsedClockTime() / writeInterval_));
+        changed = true;
+    }
+    if (stopAt != stopAt_)
+    {
+        changes << "\n    stopAt " << nameOf(stopAt) << " (was " << nameOf(stopAt_) << ")";
+        stopAt_ = stopAt;
+        stopAnnounced_ = false;
+        changed = true;
+    }
+    if (!modifiable)
+    {
+        changes << "\n    runTimeModifiable no: the file is no longer re-read during this run";
+        runTimeModifiable_ = false;
+    }
+    const std::string text = changes.str();
+    Info() << file.string() << " modified at t = " << timeName(value_) << " s:"
+           << (text.empty() ? std::string(" no setting packFoam re-reads changed (stopAt, endTime, writeInterval)") : text)
+           << std::endl;
+    if (!changed) return false;
+    applyStopAt();
+    // An endTime at or before the current time ends the run here, and the end is written.
+    if (started_ && !run() && stopAt_ != StopAt::noWriteNow) writeTime_ = true;
+    return true;
 }
 
 TimeDirWriter Time::timeDirWriter(bool overwrite) const

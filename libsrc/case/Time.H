@@ -15,10 +15,15 @@
 //   writePrecision  significant digits of written values          (default 6)
 //   timeFormat      general | fixed | scientific                  (default general)
 //   timePrecision   digits of time names, raised when needed      (default 6)
-//   stopAt          endTime (the only choice packFoam implements)
+//   stopAt          endTime | writeNow | noWriteNow | nextWrite   (default endTime), as
+//                   OpenFOAM: writeNow writes the current step and ends; noWriteNow ends
+//                   without writing; nextWrite ends at the next write time
+//   runTimeModifiable  yes (default): readModifiedControlDict() re-reads stopAt, endTime and
+//                   writeInterval when the file changes during a run
 // Keys read elsewhere (application, functions, timeStepCheck, libs, and OpenFOAM keys
-// packFoam ignores: runTimeModifiable, writeCompression, graphFormat, maxCo, maxDeltaT) are not reported; any other unread key is (warnUnread). The
-// `functions` entries keep their read flags, for the function objects' own warnUnread().
+// packFoam ignores: writeCompression, graphFormat, maxCo, maxDeltaT) are not reported; any
+// other unread key is (warnUnread). The `functions` entries keep their read flags, for the
+// function objects' own warnUnread().
 //
 // The loop, as in OpenFOAM:
 //   Time runTime(args);
@@ -78,6 +83,7 @@ public:
     enum class StartFrom { firstTime, startTime, latestTime };
     enum class WriteControl { timeStep, runTime, adjustableRunTime, clockTime };
     enum class WriteFormat { ascii, binary };
+    enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
 
     // Reads args.caseDir()/system/controlDict; -dry-run and -noFunctionObjects from args.
     explicit Time(const argList& args, const std::vector<std::string>& keysReadElsewhere = {});
@@ -122,6 +128,18 @@ public:
     int writePrecision() const { return writePrecision_; }
     int timePrecision() const { return timePrecision_; }
     TimeFormat timeFormat() const { return timeFormat_; }
+    StopAt stopAt() const { return stopAt_; }
+    bool runTimeModifiable() const { return runTimeModifiable_; }
+
+    // runTimeModifiable (OpenFOAM's): if system/controlDict changed since it was read (its
+    // modification time, size or inode: one stat), re-read stopAt, endTime and writeInterval
+    // and apply them from the current step (stopAt writeNow: this step is written and the run
+    // ends; an endTime at or before the current time ends the run here, written). An edited
+    // file that does not read (a syntax error, a bad value) is reported as a warning and the
+    // settings stay as they were: a typo never kills a run. Other keys are not re-read
+    // (writeControl, deltaT, solver, functions: a restart applies them; the log says so).
+    // Returns whether a setting changed; each change is named in the log.
+    bool readModifiedControlDict();
 
     // -- State -----------------------------------------------------------------------------
 
@@ -175,6 +193,15 @@ public:
 
 private:
     void readControlDict(const std::vector<std::string>& keysReadElsewhere);
+    // The controlDict's stat signature (mtime ns, size, inode), for readModifiedControlDict.
+    struct FileStamp
+    {
+        long long mtime = 0, size = -1, inode = 0;
+        bool operator==(const FileStamp& o) const { return mtime == o.mtime && size == o.size && inode == o.inode; }
+    };
+    FileStamp controlDictStamp() const;
+    // stopAt's effect on the step just taken (called by operator++ and after a re-read).
+    void applyStopAt();
     void resolveStart();
     void advanceValue(scalar dt);
     label runTimeWriteIndex(scalar t, scalar dt) const;
@@ -201,6 +228,10 @@ private:
     int writePrecision_ = 6;
     mutable int timePrecision_ = 6;
     TimeFormat timeFormat_ = TimeFormat::general;
+    StopAt stopAt_ = StopAt::endTime;
+    bool runTimeModifiable_ = true;
+    FileStamp controlDictStamp_;
+    bool stopAnnounced_ = false;
 
     scalar value_ = 0;
     scalar compensation_ = 0; // Kahan summation: t stays exact to rounding over 1e9 steps

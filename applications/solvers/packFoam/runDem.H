@@ -177,6 +177,9 @@ int runDem(const Model& model, const typename Model::Table& table, Time& runTime
                            safeDt, runTime.value());
         }
         if (functionsDue) functions.execute(runTime.value(), functionState(true));
+        // runTimeModifiable: a controlDict edited during the run (stopAt writeNow, endTime,
+        // writeInterval) takes effect at the report (one stat of the file when unchanged).
+        if (report) runTime.readModifiedControlDict();
         // SIGTERM / SIGINT: finish this step, write it (OpenFOAM's stopAt writeNow), stop.
         if (stopSignalReceived() && !runTime.writeTime()) runTime.writeAndEnd();
         if (functionsDue && functions.stopRequested())
