@@ -267,16 +267,17 @@ static bool sameTime(double a, double b)
     return a == b || std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
 }
 
-void VtkCloudSeries::truncateAfter(double time)
+std::vector<VtkSeriesStep> VtkCloudSeries::truncateAfter(double time)
 {
-    std::vector<VtkSeriesStep> kept;
+    std::vector<VtkSeriesStep> kept, dropped;
     for (const VtkSeriesStep& s : steps_)
-        if (s.time < time || sameTime(s.time, time)) kept.push_back(s);
-    if (kept.size() != steps_.size())
+        (s.time < time || sameTime(s.time, time) ? kept : dropped).push_back(s);
+    if (!dropped.empty())
     {
         steps_.swap(kept);
         writePvd(pvdFile(), steps_);
     }
+    return dropped;
 }
 
 fs::path VtkCloudSeries::write(double time, const ParticleCloud& cloud, const VtkExtraFields& extra)

@@ -85,8 +85,10 @@ public:
     std::filesystem::path write(double time, const ParticleCloud& cloud,
                                 const VtkExtraFields& extra = {});
 
-    // Forget steps after `time` (restart); rewrites the .pvd.
-    void truncateAfter(double time);
+    // Forget steps after `time` (a restart from an earlier time); rewrites the .pvd and
+    // returns the steps dropped, oldest first (empty: nothing changed). Their .vtp files stay
+    // on disk: the restarted run writes the same indices again and replaces them as it goes.
+    std::vector<VtkSeriesStep> truncateAfter(double time);
 
     const std::vector<VtkSeriesStep>& steps() const { return steps_; }
     std::filesystem::path pvdFile() const { return dir_ / (baseName_ + ".pvd"); }

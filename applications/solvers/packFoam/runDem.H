@@ -101,9 +101,41 @@ int runDem(const Model& model, const typename Model::Table& table, Time& runTime
            << (state.forcesKnown ? "; restart: forces and " + std::to_string(state.history.size()) + " history records read" : "")
            << "\n\n";
 
-    // VTK series: continue it, forgetting steps after the start (a restart).
+    // VTK series: continue it, forgetting steps after the start (a restart from an earlier
+    // time). Such a restart says what happens to the later output, as OpenFOAM users expect:
+    // the dropped .pvd steps, and the later time directories, which stay in place and are
+    // overwritten as the run reaches them (OpenFOAM does the same).
     VtkCloudSeries vtk(caseDir / "VTK");
-    vtk.truncateAfter(runTime.value());
+    {
+        const std::vector<VtkSeriesStep> dropped = vtk.truncateAfter(runTime.value());
+        std::vector<std::string> later;
+        for (const TimeDir& t : timeDirectories(caseDir))
+            if (t.value > runTime.value() && t.name != runTime.startTimeName()) later.push_back(t.name);
+        if (!dropped.empty() || !later.empty())
+        {
+            auto list = [](const std::vector<std::string>& names) {
+                std::string s;
+                for (std::size_t i = 0; i < names.size(); ++i)
+                    if (names.size() <= 8 || i < 3 || i + 3 >= names.size())
+                        s += (names.size() > 8 && i + 3 == names.size() ? " ..." : "") + std::string(" ") + names[i];
+                return s;
+            };
+            std::vector<std::string> steps;
+            for (const VtkSeriesStep& d : dropped) steps.push_back(runTime.timeName(d.time) + " (" + d.file + ")");
+            std::string text = "restart from t = " + runTime.startTimeName() + " s, before the latest output of the case:";
+            if (!dropped.empty())
+                text += "\n    " + vtk.pvdFile().string() + ": dropped the " + std::to_string(dropped.size())
+                        + " later step(s)" + list(steps) + "; their .vtp files stay on disk until this run writes"
+                        + " the same indices again";
+            if (!later.empty())
+                text += "\n    the " + std::to_string(later.size()) + " later time director" + (later.size() == 1 ? "y" : "ies")
+                        + list(later) + " are left in place (as OpenFOAM does): each is overwritten when this run "
+                        + "writes that time; those it does not reach (endTime " + runTime.timeName(runTime.endTime())
+                        + " s, or other write times) stay from the earlier run. Remove them first for a "
+                        + "series of this run only";
+            warning(text);
+        }
+    }
     if (!std::filesystem::exists(caseDir / "VTK" / "walls.vtp")) writeBoxVtp(caseDir / "VTK" / "walls.vtp", box.min(), box.max());
     auto writeVtk = [&] {
         const std::vector<scalar> z = coordination(cloud, stepper.list());

@@ -93,3 +93,32 @@ case_endTimeEditedDuringRun()
     grep -q "modified at t" d/log.packFoam && fail "runTimeModifiable no: the file was re-read: $(tail -8 d/log.packFoam)"
     return 0
 }
+
+# A restart from an earlier time says what happens to the later output: the .pvd steps it
+# drops and the later time directories it leaves in place (as OpenFOAM does). Those it
+# reaches are overwritten, one it does not reach stays as the earlier run left it; the .pvd
+# names only the restarted run's steps after the restart time. Control: a restart from the
+# latest time warns about nothing.
+case_restartFromEarlierTimeNamesTheLaterOutput()
+{
+    tinyCaseWithZero c
+    packDict c/system/controlDict -entry endTime -set 3e-5 > /dev/null
+    (cd c && packFoam > log.first 2>&1) || fail "first run: $(tail -5 c/log.first)"
+    [ -d c/3e-05 ] && [ -d c/2e-05 ] || fail "the first run did not write 2e-05 and 3e-05: $(ls c)"
+    local before3
+    before3=$(cd c/3e-05 && find . -type f -print0 | sort -z | xargs -0 sha256sum)
+    cp -r c latest
+    packDict c/system/controlDict -entry startFrom -set startTime > /dev/null
+    packDict c/system/controlDict -entry startTime -set 1e-5 > /dev/null
+    packDict c/system/controlDict -entry endTime -set 2e-5 > /dev/null
+    expectOk bash -c 'cd c && packFoam'
+    expectMessage "Warning" "restart from t = 1e-05 s" "particles.pvd: dropped the 2 later step\(s\) 2e-05 \(particles_[0-9]+\.vtp\) 3e-05" \
+        "the 2 later time directories 2e-05 3e-05 are left in place" "overwritten" "endTime 2e-05 s"
+    [ "$(cd c/3e-05 && find . -type f -print0 | sort -z | xargs -0 sha256sum)" = "$before3" ] \
+        || fail "time 3e-05, which the restart does not reach, was changed"
+    grep -q 'timestep="3' c/VTK/particles.pvd && fail "the .pvd still names 3e-05: $(cat c/VTK/particles.pvd)"
+    grep -q 'timestep="2' c/VTK/particles.pvd || fail "the .pvd lacks the restarted run's 2e-05: $(cat c/VTK/particles.pvd)"
+    packDict latest/system/controlDict -entry endTime -set 4e-5 > /dev/null
+    expectOk bash -c 'cd latest && packFoam'
+    expectNoMessage "restart from t" "left in place"
+}

@@ -181,8 +181,14 @@ TEST(VtkCloudSeries, pvdIsValidIncreasingAndRestartable)
     EXPECT_EQ(files.back(), "particles_3.vtp");
     {
         VtkCloudSeries s(dir);
-        s.truncateAfter(1e-3);
+        const std::vector<VtkSeriesStep> dropped = s.truncateAfter(1e-3);
         EXPECT_EQ(s.steps().size(), 2u);
+        // The steps dropped are returned (the solver names them in its restart warning).
+        ASSERT_EQ(dropped.size(), 2u);
+        EXPECT_EQ(dropped[0].time, 2e-3);
+        EXPECT_EQ(dropped[1].time, 2.5e-3);
+        EXPECT_EQ(dropped[1].file, "particles_3.vtp");
+        EXPECT_TRUE(s.truncateAfter(1e-3).empty());
     }
     parse(times, files);
     EXPECT_EQ(times.size(), 2u);
