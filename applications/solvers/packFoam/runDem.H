@@ -8,6 +8,7 @@
 #include "functionObjects.H"
 #include "interactionProperties.H"
 #include "messageStream.H"
+#include "remainingTime.H"
 #include "solverControls.H"
 #include "solverSetup.H"
 #include "stabilityGuard.H"
@@ -174,6 +175,12 @@ int runDem(const Model& model, const typename Model::Table& table, Time& runTime
     long steps = 0;
     const double particles = double(cloud.size());
     const label startIndex = runTime.timeIndex();
+    // The time left of the progress line: the recent cost per step, grown as the pile forms
+    // over the free fall from the top of the box (remainingTime.H).
+    const scalar g = gravity.norm();
+    const scalar height = g > 0 ? std::abs((box.max() - box.min()).dot(gravity / g)) : 0;
+    RemainingTime remaining(g > 0 ? std::sqrt(2 * height / g) : 0);
+    remaining.sample(0, runTime.value(), 0);
 
     // The deltaT that would be safe, for a failure's diagnosis: the advisor at the current
     // speeds, unless the state has already blown up (speeds beyond 10 x the impact speed
@@ -223,7 +230,8 @@ int runDem(const Model& model, const typename Model::Table& table, Time& runTime
         {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const double rate = wall > 0 ? steps * particles / wall : 0;
-            const double left = rate > 0 ? (runTime.endTime() - runTime.value()) / dt * particles / rate : 0;
+            remaining.sample(wall, runTime.value(), steps);
+            const double left = remaining.secondsLeft(runTime.endTime(), dt);
             const long total = stats.contacts + stats.wallContacts;
             // The percent of endTime reached (t / endTime; a restart's earlier part counts).
             const double done = runTime.endTime() > 0 ? std::min(100.0, 100.0 * runTime.value() / runTime.endTime()) : 100.0;

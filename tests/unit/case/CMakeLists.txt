@@ -4,7 +4,7 @@ add_executable(timeDirKillHelper timeDirKillHelper.C)
 target_link_libraries(timeDirKillHelper PRIVATE packFoamCase)
 
 packfoam_add_unit_test(caseUnitTests
-  SOURCES testArgList.C testTimeNames.C testTime.C testKill.C testPackDict.C
+  SOURCES testArgList.C testTimeNames.C testTime.C testKill.C testPackDict.C testRemainingTime.C
   LIBS packFoamCase)
 target_compile_definitions(caseUnitTests PRIVATE
   TIMEDIR_KILL_HELPER="$<TARGET_FILE:timeDirKillHelper>"
