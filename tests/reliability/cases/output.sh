@@ -54,3 +54,99 @@ PY
     refusedUnchanged bad packFoam
     expectMessage "controlDict" "line $(lineOf bad/system/controlDict xlsx)" "format" "xlsx" "dat" "csv"
 }
+
+# etc/paraview/packFoamView.py, run by python3 against a stand-in for paraview.simple that
+# records what the script asks of ParaView (no ParaView with Python on the build machines):
+# the latest time of the .pvd, Point Gaussian splats of the radius array with ParaView's scale
+# function off and ScaleFactor (Gaussian Radius) 1, colour by typeId or -color, the walls as
+# a wireframe, a side camera with z up, the time annotated, the PNG written where asked; a
+# missing array and an unknown option are refused naming the valid ones.
+case_paraviewScriptRendersTheLatestState()
+{
+    tinyCaseWithZero c
+    (cd c && packFoam > log.packFoam 2>&1) || fail "run: $(tail -5 c/log.packFoam)"
+    mkdir -p fake/paraview
+    : > fake/paraview/__init__.py
+    cat > fake/paraview/simple.py <<'PY'
+import json, os, re
+log = {"shown": []}
+class Obj:
+    def __init__(self, kind, **kw):
+        self.__dict__.update(kw); self.kind = kind
+    def __setattr__(self, k, v):
+        self.__dict__[k] = v
+class Info:
+    def __init__(self, b): self.b = b
+    def GetBounds(self): return self.b
+class Reader(Obj):
+    def __init__(self, kind, **kw):
+        Obj.__init__(self, kind, **kw)
+        f = kw["FileName"]
+        if kind == "PVDReader":
+            self.TimestepValues = [float(x) for x in re.findall(r'timestep="([^"]+)"', open(f).read())]
+        self.PointData = {"radius": 1, "typeId": 1, "coordination": 1, "U": 1}
+    def UpdatePipeline(self, t): log["updated"] = t
+    def GetDataInformation(self): return Info([0, 4e-5, 0, 4e-5, 0, 6e-5])
+class Display(Obj):
+    def SetRepresentationType(self, r): self.representation = r
+    def RescaleTransferFunctionToDataRange(self, *a): pass
+    def SetScalarBarVisibility(self, *a): pass
+class Camera:
+    def SetFocalPoint(self, *p): log["focal"] = p
+    def SetPosition(self, *p): log["position"] = p
+    def SetViewUp(self, *p): log["up"] = p
+class View(Obj):
+    def GetActiveCamera(self): return Camera()
+view = View("view")
+def PVDReader(**kw): return Reader("PVDReader", **kw)
+def XMLPolyDataReader(**kw): return Reader("XMLPolyDataReader", **kw)
+def Text(**kw): return Obj("Text", **kw)
+def GetActiveViewOrCreate(name): return view
+def Show(src, v):
+    d = Display("display", source=src); log["shown"].append(d); return d
+def ColorBy(d, what): d.colour = what
+def ResetCamera(v): pass
+def Render(v): pass
+def SaveScreenshot(f, v, **kw):
+    open(f, "w").write("png")
+    out = {"viewTime": v.ViewTime, "file": f, "updated": log["updated"], "focal": log["focal"],
+           "position": log["position"], "up": log["up"], "shown": []}
+    for d in log["shown"]:
+        e = {k: (list(x) if isinstance(x, tuple) else x) for k, x in d.__dict__.items() if k != "source"}
+        e["source"] = d.source.kind
+        e["text"] = getattr(d.source, "Text", None)
+        out["shown"].append(e)
+    json.dump(out, open(os.environ["RECORD"], "w"), indent=1)
+PY
+    export PYTHONPATH=$PWD/fake RECORD=$PWD/record.json
+    expectOk python3 "$src/etc/paraview/packFoamView.py" -case c -o pic.png
+    [ -f pic.png ] || fail "no pic.png: $out"
+    expectOk python3 - record.json c/VTK/particles.pvd <<'PY'
+import json, re, sys
+r = json.load(open(sys.argv[1]))
+times = [float(x) for x in re.findall(r'timestep="([^"]+)"', open(sys.argv[2]).read())]
+def check(ok, what):
+    if not ok: sys.exit(what + ": " + json.dumps(r, indent=1))
+check(r["viewTime"] == max(times) and r["updated"] == max(times), "not the latest time %g" % max(times))
+p = [d for d in r["shown"] if d["source"] == "PVDReader"][0]
+check(p.get("representation") == "Point Gaussian", "particles not Point Gaussian")
+check(p.get("UseScaleFunction") == 0, "Use Scale Function left on")
+check(p.get("GaussianRadius") == 1.0 and p.get("ScaleByArray") == 1, "not scaled by the array with factor 1")
+check(p.get("SetScaleArray") == ["POINTS", "radius"], "not the radius array")
+check(p.get("colour") == ["POINTS", "typeId"], "not coloured by typeId")
+w = [d for d in r["shown"] if d["source"] == "XMLPolyDataReader"][0]
+check(w.get("representation") == "Wireframe", "walls not a wireframe")
+t = [d for d in r["shown"] if d["source"] == "Text"][0]
+check(t["text"] == "t = %.4g s" % max(times), "time annotation " + str(t["text"]))
+check(r["up"] == [0.0, 0.0, 1.0], "view up not +z")
+check(r["position"][2] == r["focal"][2] and r["position"][0] == r["focal"][0] and r["position"][1] < 0, "not a side view")
+PY
+    expectOk python3 "$src/etc/paraview/packFoamView.py" -case c -color coordination -o pic2.png
+    grep -q '"coordination"' record.json || fail "-color coordination not used: $(cat record.json)"
+    expectFail python3 "$src/etc/paraview/packFoamView.py" -case c -color phi
+    expectMessage "no point array 'phi'" "radius" "typeId"
+    expectFail python3 "$src/etc/paraview/packFoamView.py" -case c -colour typeId
+    expectMessage "unknown option '-colour'" "-color"
+    expectFail python3 "$src/etc/paraview/packFoamView.py" -case nothere
+    expectMessage "nothere/VTK/particles.pvd"
+}
