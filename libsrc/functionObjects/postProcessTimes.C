@@ -29,6 +29,9 @@ FunctionObjectList selectFunctionObjects(const Dictionary* functions, const std:
         d.set("type", func);
         wrapper.setDict(func, d);
     }
+    // The `functions`-level format default applies to the one selected too.
+    if (functions && functions->found("format") && !functions->isDict("format"))
+        wrapper.set("format", functions->getWord("format", FunctionObject::formatNames()));
     if (functions) functions->markRead();
     return FunctionObjectList(&wrapper);
 }

@@ -247,6 +247,10 @@ functions
     EXPECT_EQ(csv[0], commas(dat[2].substr(2))); // "# Time [s]\tz [-]..." without "# "
     EXPECT_EQ(csv[0].rfind("Time [s],z [-],N [-],z_large-large [-]", 0), 0u);
     for (std::size_t k = 1; k < csv.size(); ++k) EXPECT_EQ(csv[k], commas(dat[k + 2]));
+    // -postProcess -func NAME: the functions-level default holds for the one selected.
+    EXPECT_EQ(selectFunctionObjects(d.findDict("functions"), "zCsv")[0].format(), FunctionObject::Format::csv);
+    EXPECT_EQ(selectFunctionObjects(d.findDict("functions"), "zDat")[0].format(), FunctionObject::Format::dat);
+    EXPECT_EQ(selectFunctionObjects(d.findDict("functions"), "energy")[0].format(), FunctionObject::Format::csv);
 
     const Dictionary bad = Dictionary::parse("functions { z { type coordination; format xlsx; } }");
     try
