@@ -79,7 +79,7 @@ public:
         {
             cohesionList_->build(c, box_);
             lastCohesion_ = computeCohesionForces(cohesion_->model, cohesion_->table, c, *cohesionList_, box_, gravity_,
-                                                  threads(c), field_);
+                                                  threads(c), field_, cohesionWorkspace_, false);
         }
         if (forcesKnown) return ContactStatistics();
         // Forces at t0 with v(t0): the history is not advanced by this evaluation.
@@ -121,7 +121,7 @@ public:
             const bool evaluate = stepIndex_ % cohesion_->model.updateInterval == 0;
             if (evaluate)
                 lastCohesion_ = computeCohesionForces(cohesion_->model, cohesion_->table, c, *cohesionList_, box_,
-                                                      gravity_, threads(c), field_);
+                                                      gravity_, threads(c), field_, cohesionWorkspace_, false);
             addCohesion(c, evaluate);
         }
         timer_.enter(StepPhase::integration);
@@ -138,10 +138,22 @@ public:
     label stepIndex() const { return stepIndex_; }
     const Table& coefficients() const { return coeffs_; }
     bool hasCohesion() const { return bool(cohesion_); }
-    // The cohesion list (nullptr without cohesion) and the last evaluated cohesion field:
-    // per-particle net F_LJ and sum of |F_pair| (current positions when k = 1).
+    // The cohesion list (nullptr without cohesion).
     const NeighbourList* cohesionList() const { return cohesionList_.get(); }
-    const CohesionField* cohesionField() const { return cohesion_ ? &field_ : nullptr; }
+    // The cohesion field a sample sees (nullptr without cohesion): per-particle net F_LJ and
+    // sum of |F_pair|, evaluated now, at the current positions (one pass with the magnitudes
+    // the dynamics do not need). With k = 1 its net force is bitwise the one the step used.
+    const CohesionField* cohesionField(const ParticleCloud& c)
+    {
+        if (!cohesion_) return nullptr;
+        if (cohesionList_->needsRebuild(c.position())) cohesionList_->build(c, box_);
+        computeCohesionForces(cohesion_->model, cohesion_->table, c, *cohesionList_, box_, gravity_, threads(c),
+                              sampleField_, cohesionWorkspace_, true);
+        return &sampleField_;
+    }
+    // The field the dynamics use (the last evaluation; no magnitudes).
+    const CohesionField* dynamicsCohesionField() const { return cohesion_ ? &field_ : nullptr; }
+    const CohesionWorkspace* cohesionWorkspace() const { return cohesion_ ? &cohesionWorkspace_ : nullptr; }
     const CohesionStatistics& lastCohesionStatistics() const { return lastCohesion_; }
     const CohesionSetup* cohesion() const { return cohesion_.get(); }
 
@@ -195,14 +207,8 @@ private:
         {
             // The held field follows its particles.
             std::vector<vector> f(order.size());
-            std::vector<scalar> m(order.size());
-            for (std::size_t k = 0; k < order.size(); ++k)
-            {
-                f[k] = field_.force[order[k]];
-                m[k] = field_.magnitude[order[k]];
-            }
+            for (std::size_t k = 0; k < order.size(); ++k) f[k] = field_.force[order[k]];
             field_.force.swap(f);
-            field_.magnitude.swap(m);
         }
     }
 
@@ -235,6 +241,8 @@ private:
     std::unique_ptr<CohesionSetup> cohesion_;
     std::unique_ptr<NeighbourList> cohesionList_;
     CohesionField field_;
+    CohesionField sampleField_;
+    CohesionWorkspace cohesionWorkspace_;
     CohesionStatistics lastCohesion_;
     Timer timer_;
 };

@@ -2,6 +2,7 @@
 #include "cellGrid.H"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
@@ -175,6 +176,8 @@ void NeighbourList::build(const ParticleCloud& cloud, const Box& box)
 
     positionAtBuild_ = x;
     ++nBuilds_;
+    static std::atomic<std::uint64_t> builds{0};
+    buildStamp_ = ++builds;
 }
 
 ContactHistory NeighbourList::exportHistory(const ParticleCloud& cloud) const

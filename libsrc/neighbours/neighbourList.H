@@ -19,6 +19,7 @@
 #include "contactHistory.H"
 #include "particleCloud.H"
 
+#include <cstdint>
 #include <vector>
 
 namespace packFoam
@@ -38,6 +39,9 @@ public:
     scalar skin() const { return skin_; }
     scalar rangeFactor() const { return rangeFactor_; }
     long nBuilds() const { return nBuilds_; }
+    // A number no other build in this process has had (0: never built): per-pair data
+    // derived from the list (the cohesion strengths, cohesionForces.H) is keyed on it.
+    std::uint64_t buildStamp() const { return buildStamp_; }
 
     // CSR: pairs of particle i are k in [offset[i], offset[i+1]), partner j = partner[k] > i.
     const std::vector<int>& offset() const { return offset_; }
@@ -65,6 +69,7 @@ private:
     scalar rangeFactor_;
     bool keepHistory_;
     long nBuilds_ = 0;
+    std::uint64_t buildStamp_ = 0;
     std::vector<int> offset_;
     std::vector<int> partner_;
     std::vector<vector> shift_;

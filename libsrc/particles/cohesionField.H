@@ -20,9 +20,9 @@ struct CohesionStatistics
 struct CohesionField
 {
     std::vector<vector> force;      // net Lennard-Jones force on each particle [N]
-    std::vector<scalar> magnitude;  // sum over its pairs (and walls) of |F_pair| [N]
-    std::vector<vector> pairForce;  // scratch of the threaded path (per listed pair)
-    std::vector<scalar> pairMagnitude;
+    // Sum over its pairs (and walls) of |F_pair| [N]: one square root per pair, so the pass
+    // fills it only when asked (a sample); empty otherwise.
+    std::vector<scalar> magnitude;
 };
 
 } // namespace packFoam

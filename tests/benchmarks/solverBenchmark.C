@@ -55,10 +55,12 @@
 //                              adding k F_LJ), integration_us, total_us per particle-step;
 //                              builds, cohbuilds, cohpairs_pp (listed), cohactive_pp (pairs in
 //                              the gap range), bytes_cohlist (offset, partner, shift, reverse
-//                              list, positions at build) and bytes_cohfield (net force,
-//                              magnitude and the threaded path's per-pair scratch) per particle.
+//                              list, positions at build) and bytes_cohfield (net force and
+//                              the per-pair strengths and owners of the cohesion workspace) per particle.
 //   cohBuild/<scene>/cutoff:<c>/threads:<t>  one cohesion-list build (us per particle per build).
-//   cohForce/<scene>/cutoff:<c>/threads:<t>  one cohesion pass on the frozen state (us per particle).
+//   cohForce/<scene>/cutoff:<c>/threads:<t>  one cohesion pass on the frozen state (us per particle),
+//                              as the dynamics run it (strengths kept from the list build, no |F| sums).
+//   cohSample/<scene>/cutoff:<c>/threads:<t> the same with the per-pair |F| sums a sample asks for.
 //   cohStep/ and cohSplit/ report the process CPU time (all threads) in the CPU column, the
 //   other benchmarks that of the main thread (Google Benchmark's default).
 // Inputs:
@@ -402,7 +404,7 @@ void cohesionSplitBenchmark(benchmark::State& bs, const Scene* scene, CohesionCo
         stepper.initialise(c, 0, setup.dt, scene->state.forcesKnown);
         const NeighbourList& list = stepper.list();
         const NeighbourList& cohList = *stepper.cohesionList();
-        const CohesionField& field = *stepper.cohesionField();
+        const CohesionField& field = *stepper.dynamicsCohesionField();
         const long builds0 = list.nBuilds(), cohBuilds0 = cohList.nBuilds();
         long contacts = 0;
         for (auto _ : bs) contacts += stepper.step(c, setup.dt).contacts;
@@ -426,7 +428,8 @@ void cohesionSplitBenchmark(benchmark::State& bs, const Scene* scene, CohesionCo
         const double listB = bytes(cohList.offset()) + bytes(cohList.partner()) + bytes(cohList.shift()) +
                              bytes(cohList.reverseOffset()) + bytes(cohList.reversePair()) + n * sizeof(vector);
         const double fieldB =
-            bytes(field.force) + bytes(field.magnitude) + bytes(field.pairForce) + bytes(field.pairMagnitude);
+            bytes(field.force) + bytes(field.magnitude) + bytes(stepper.cohesionWorkspace()->strength) +
+            bytes(stepper.cohesionWorkspace()->owner);
         bs.counters["bytes_cohlist"] = listB / n;
         bs.counters["bytes_cohfield"] = fieldB / n;
         return 0;
@@ -449,7 +452,7 @@ void cohesionBuildBenchmark(benchmark::State& bs, const Scene* scene, CohesionCo
 }
 
 // cohForce/: one cohesion pass on the frozen state.
-void cohesionForceBenchmark(benchmark::State& bs, const Scene* scene, CohesionConfig cfg, int threads)
+void cohesionForceBenchmark(benchmark::State& bs, const Scene* scene, CohesionConfig cfg, int threads, bool magnitudes)
 {
     setThreads(threads);
     const CohesionSetup cs = cohesionSetup(cfg);
@@ -458,11 +461,13 @@ void cohesionForceBenchmark(benchmark::State& bs, const Scene* scene, CohesionCo
     NeighbourList list(cohesionSkin(cs, c), cs.model.cutoff, false);
     list.build(c, *setup.box);
     CohesionField field;
+    CohesionWorkspace ws; // the per-pair strengths, computed once per list build as in a run
     long active = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (auto _ : bs)
     {
-        active = computeCohesionForces(cs.model, cs.table, c, list, *setup.box, setup.gravity, passThreads, field)
+        active = computeCohesionForces(cs.model, cs.table, c, list, *setup.box, setup.gravity, passThreads, field, ws,
+                                       magnitudes)
                      .activePairs;
         benchmark::DoNotOptimize(field.force.data());
     }
@@ -723,7 +728,11 @@ int main(int argc, char** argv)
                 const std::string btag = s->name + "/" + c + "/threads:" + std::to_string(threads);
                 benchmark::RegisterBenchmark(("cohBuild/" + btag).c_str(), cohesionBuildBenchmark, sp, cfg, threads)
                     ->Unit(benchmark::kMicrosecond)->UseRealTime();
-                benchmark::RegisterBenchmark(("cohForce/" + btag).c_str(), cohesionForceBenchmark, sp, cfg, threads)
+                benchmark::RegisterBenchmark(("cohForce/" + btag).c_str(), cohesionForceBenchmark, sp, cfg, threads,
+                                             false)
+                    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+                benchmark::RegisterBenchmark(("cohSample/" + btag).c_str(), cohesionForceBenchmark, sp, cfg, threads,
+                                             true)
                     ->Unit(benchmark::kMicrosecond)->UseRealTime();
             }
         }

@@ -155,7 +155,7 @@ int runDem(const Model& model, const typename Model::Table& table, Time& runTime
         s.gravity = gravity;
         s.contactList = &stepper.list();
         s.contactStatistics = withStatistics ? &stepper.lastStatistics() : nullptr;
-        s.cohesion = stepper.cohesionField();
+        s.cohesion = stepper.cohesionField(cloud);
         s.speciesNames = cloud.speciesNames();
         return s;
     };

@@ -77,7 +77,7 @@ struct Pile
         s.gravity = g;
         s.contactList = &stepper->list();
         s.contactStatistics = &stepper->lastStatistics();
-        s.cohesion = stepper->cohesionField();
+        s.cohesion = stepper->cohesionField(cloud);
         s.speciesNames = cloud.speciesNames();
         return s;
     }
