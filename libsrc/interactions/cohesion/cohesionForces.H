@@ -146,7 +146,6 @@ void cohesionRange(const LennardJonesGap& lj, const CohesionTable& table, const 
     const vector* x = c.position().data();
     const scalar* R = c.radius().data();
     const int* offset = list.offset().data();
-    const int* partner = list.partner().data();
     const vector* shift = Periodic ? list.shift().data() : nullptr;
     const scalar* strength = ws.strength.data();
     const int* lanePartner = ws.partner.data();
