@@ -17,6 +17,7 @@ SolverControls SolverControls::read(const Dictionary& cd)
     c.impactSpeed = s.getDimensionedOrDefault<scalar>("impactSpeed", dimVelocity, 0);
     c.nThreads = s.getOrDefault<int>("nThreads", 0);
     c.parallelThreshold = s.getOrDefault<label>("parallelThreshold", 2048);
+    c.adaptiveThreads = s.getWordOrDefault("threadPolicy", {"adaptive", "fixed"}, "adaptive") == "adaptive";
     if (c.parallelThreshold < 0) s.fail("parallelThreshold", "parallelThreshold must be >= 0");
     c.advisor.cRayleigh = s.getOrDefault<scalar>("cRayleigh", 0.2);
     c.advisor.stepsPerContact = s.getOrDefault<scalar>("stepsPerContact", 50);

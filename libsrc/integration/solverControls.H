@@ -11,6 +11,8 @@
 //         stepsPerContact 50;
 //         nThreads        0;          // 0: OMP_NUM_THREADS / all cores
 //         parallelThreshold 2048;     // fewer particles: force passes run on one thread
+//         threadPolicy    adaptive;   // or fixed: each force pass keeps the faster of 1 and
+//                                     // nThreads threads, measured as it runs (same results)
 //         stability { maxOverlapRatio 0.05; maxSpeed 1 [m/s]; energyTolerance 0.01; }
 //     }
 #pragma once
@@ -32,6 +34,7 @@ struct SolverControls
     scalar impactSpeed = 0; // 0: from the box height
     int nThreads = 0;
     label parallelThreshold = 2048;
+    bool adaptiveThreads = true; // threadPolicy adaptive (threadChooser.H) or fixed
     TimeStepAdvisorSettings advisor;
     GuardSettings guards;
 

@@ -22,6 +22,7 @@
 #include "cohesionForces.H"
 #include "contactForces.H"
 #include "phaseTimer.H"
+#include "threadChooser.H"
 #include "velocityVerlet.H"
 
 #include <algorithm>
@@ -36,6 +37,9 @@ struct StepperSettings
     label resortInterval = 1000;
     int nThreads = 1;
     std::size_t parallelThreshold = 2048; // fewer particles: the force passes run serially
+    // Each force pass picks 1 or nThreads from its measured wall time (threadChooser.H);
+    // false: always nThreads (packFoam's `solver { threadPolicy fixed; }`).
+    bool adaptiveThreads = false;
 };
 
 // The cohesion model and its per-pair strengths (InteractionProperties::cohesion...()).
@@ -54,7 +58,9 @@ public:
     Stepper(Model model, Table coeffs, const Box& box, const vector& gravity, StepperSettings settings,
             const ParticleCloud& cloud, const CohesionSetup* cohesion = nullptr)
     : model_(model), coeffs_(std::move(coeffs)), box_(box), gravity_(gravity), settings_(settings),
-      list_(chooseSkin(settings, cloud), 1.0, Model::needsHistory), walls_(box)
+      list_(chooseSkin(settings, cloud), 1.0, Model::needsHistory), walls_(box),
+      contactThreads_(settings.nThreads, settings.adaptiveThreads),
+      cohesionThreads_(settings.nThreads, settings.adaptiveThreads)
     {
         walls_.resize(cloud.size());
         if (cohesion)
@@ -114,14 +120,18 @@ public:
             if (cohesion_ && cohesionList_->needsRebuild(c.position())) cohesionList_->build(c, box_);
         }
         timer_.enter(StepPhase::contactForces);
-        last_ = computeContactForces(model_, coeffs_, c, list_, walls_, box_, gravity_, dt, threads(c), scratch_);
+        last_ = timedPass(contactThreads_, c, [&](int threads) {
+            return computeContactForces(model_, coeffs_, c, list_, walls_, box_, gravity_, dt, threads, scratch_);
+        });
         if (cohesion_)
         {
             timer_.enter(StepPhase::cohesionForces);
             const bool evaluate = stepIndex_ % cohesion_->model.updateInterval == 0;
             if (evaluate)
-                lastCohesion_ = computeCohesionForces(cohesion_->model, cohesion_->table, c, *cohesionList_, box_,
-                                                      gravity_, threads(c), field_, cohesionWorkspace_, false);
+                lastCohesion_ = timedPass(cohesionThreads_, c, [&](int threads) {
+                    return computeCohesionForces(cohesion_->model, cohesion_->table, c, *cohesionList_, box_, gravity_,
+                                                 threads, field_, cohesionWorkspace_, false);
+                });
             addCohesion(c, evaluate);
         }
         timer_.enter(StepPhase::integration);
@@ -154,6 +164,9 @@ public:
     // The field the dynamics use (the last evaluation; no magnitudes).
     const CohesionField* dynamicsCohesionField() const { return cohesion_ ? &field_ : nullptr; }
     const CohesionWorkspace* cohesionWorkspace() const { return cohesion_ ? &cohesionWorkspace_ : nullptr; }
+    // The thread counts the passes use now (threadChooser.H).
+    int contactThreads() const { return contactThreads_.chosen(); }
+    int cohesionThreads() const { return cohesionThreads_.chosen(); }
     const CohesionStatistics& lastCohesionStatistics() const { return lastCohesion_; }
     const CohesionSetup* cohesion() const { return cohesion_.get(); }
 
@@ -174,6 +187,13 @@ private:
     // Threads for the force passes: one below parallelThreshold particles, where fork/join
     // costs more than it saves. Results do not depend on the thread count (contactForces.H).
     int threads(const ParticleCloud& c) const { return c.size() < settings_.parallelThreshold ? 1 : settings_.nThreads; }
+    // A pass run with its chooser's count (threadChooser.H), or on one thread below the threshold.
+    template<class Pass>
+    auto timedPass(ThreadChooser& chooser, const ParticleCloud& c, Pass&& pass)
+    {
+        if (c.size() < settings_.parallelThreshold || settings_.nThreads <= 1) return pass(1);
+        return timedCall(chooser, pass);
+    }
 
     static scalar chooseSkin(const StepperSettings& s, const ParticleCloud& c)
     {
@@ -244,6 +264,7 @@ private:
     CohesionField sampleField_;
     CohesionWorkspace cohesionWorkspace_;
     CohesionStatistics lastCohesion_;
+    ThreadChooser contactThreads_, cohesionThreads_;
     Timer timer_;
 };
 

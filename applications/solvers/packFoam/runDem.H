@@ -79,6 +79,7 @@ int runDem(const Model& model, const typename Model::Table& table, Time& runTime
     st.skin = controls.skin;
     st.resortInterval = controls.resortInterval;
     st.parallelThreshold = std::size_t(controls.parallelThreshold);
+    st.adaptiveThreads = controls.adaptiveThreads;
 #ifdef PACKFOAM_OPENMP
     st.nThreads = controls.nThreads > 0 ? controls.nThreads : omp_get_max_threads();
 #else
