@@ -474,6 +474,8 @@ void cohesionForceBenchmark(benchmark::State& bs, const Scene* scene, CohesionCo
     const double wall = seconds(t0, std::chrono::steady_clock::now());
     bs.counters["us_per_particle"] = wall / (double(bs.iterations()) * double(c.size())) * 1e6;
     bs.counters["cohactive_pp"] = double(active) / double(c.size());
+    // Pairs across the threads' range boundaries (evaluated by both threads: cohesionForces.H).
+    bs.counters["boundary_pp"] = double(ws.boundaryPairs) / double(c.size());
 }
 
 // --forces=: the forces at step 0 (contact pass with gravity and walls, the cohesion pass,

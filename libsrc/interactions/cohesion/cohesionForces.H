@@ -69,6 +69,36 @@ struct CohesionWorkspace
     std::uint64_t stamp = 0; // NeighbourList::buildStamp() they were computed for
     scalar g = -1;           // and |g|
     long boundaryPairs = 0;  // pairs evaluated twice by the last threaded pass
+    // The threads' shares of the listed pairs. A range's pairs with an earlier range are
+    // evaluated on both sides, so equal shares of pairs are not equal work (and a thread may
+    // share its core with another process): after each pass the shares move halfway towards
+    // the ones that would have made the threads' times equal (pairs per second measured per
+    // thread). The split changes no bit of the result.
+    std::vector<double> share;
+    double shareBefore(int t, int team)
+    {
+        if (int(share.size()) != team) share.assign(std::size_t(team), 1.0 / team);
+        double s = 0;
+        for (int k = 0; k < t; ++k) s += share[std::size_t(k)];
+        return s;
+    }
+    void balance(const std::vector<double>& pairs, const std::vector<double>& seconds)
+    {
+        if (share.size() != pairs.size()) return;
+        std::vector<double> rate(pairs.size());
+        double sum = 0;
+        for (std::size_t t = 0; t < pairs.size(); ++t)
+        {
+            if (!(seconds[t] > 0) || !(pairs[t] > 0)) return; // nothing measured: keep the shares
+            rate[t] = pairs[t] / seconds[t];
+            sum += rate[t];
+        }
+        for (std::size_t t = 0; t < share.size(); ++t)
+            share[t] = std::clamp(0.5 * (share[t] + rate[t] / sum), 0.05 / double(share.size()), 1.0);
+        double total = 0;
+        for (double x : share) total += x;
+        for (double& x : share) x /= total;
+    }
     int maxPairs = 0;        // the most pairs one particle holds as the lower index
 };
 
@@ -160,8 +190,33 @@ void cohesionRange(const LennardJonesGap& lj, const CohesionTable& table, const 
         const int* rOffset = list.reverseOffset().data();
         const int* rPair = list.reversePair().data();
         const int* owner = ws.owner.data();
+#ifdef PACKFOAM_COHESION_AVX512
+        std::vector<int> o;
+        std::vector<scalar> C;
+#endif
         for (std::size_t p = begin; p < end; ++p)
         {
+#ifdef PACKFOAM_COHESION_AVX512
+            if constexpr (!Periodic)
+            {
+                o.clear();
+                C.clear();
+                for (int q = rOffset[p]; q < rOffset[p + 1]; ++q)
+                {
+                    const std::size_t k = std::size_t(rPair[q]);
+                    if (std::size_t(owner[k]) >= begin) break;
+                    o.push_back(owner[k]);
+                    C.push_back(strength[k]);
+                }
+                if (o.empty()) continue;
+                const int count = int(o.size());
+                boundary += count;
+                o.resize(o.size() + 4, int(p));
+                C.resize(C.size() + 4, 0);
+                cohesionReverseOfAvx512<Shifted, Magnitude>(law, ws.packed.data(), p, o.data(), C.data(), count, A);
+                continue;
+            }
+#endif
             for (int q = rOffset[p]; q < rOffset[p + 1]; ++q)
             {
                 const std::size_t k = std::size_t(rPair[q]);
@@ -239,6 +294,7 @@ CohesionStatistics cohesionPass(const LennardJonesGap& lj, const CohesionTable& 
     }
     std::vector<CohesionStatistics> perThread(static_cast<std::size_t>(nThreads));
     std::vector<long> boundaryPerThread(static_cast<std::size_t>(nThreads), 0);
+    std::vector<double> pairs(static_cast<std::size_t>(nThreads), 0), seconds(static_cast<std::size_t>(nThreads), 0);
 #pragma omp parallel num_threads(nThreads)
     {
 #ifdef PACKFOAM_OPENMP
@@ -248,21 +304,32 @@ CohesionStatistics cohesionPass(const LennardJonesGap& lj, const CohesionTable& 
         const int tid = 0;
         const int team = 1;
 #endif
-        // Equal shares of the listed pairs (the particles at the top of a pile have fewer).
+        // Shares of the listed pairs (the particles at the top of a pile have fewer pairs),
+        // balanced by the last pass's times (see below).
         const std::size_t m = list.nPairs();
         const auto splitAt = [&](int t) {
-            const int target = int(m * std::size_t(t) / std::size_t(team));
+            if (t == team) return n;
+            const int target = int(double(m) * ws.shareBefore(t, team));
             const auto& o = list.offset();
-            return t == team ? n : std::size_t(std::lower_bound(o.begin(), o.begin() + long(n), target) - o.begin());
+            return std::size_t(std::lower_bound(o.begin(), o.begin() + long(n), target) - o.begin());
         };
         // Counted on this thread's stack, stored once (false sharing: contactForces.H).
         CohesionStatistics local;
         long localBoundary = 0;
-        cohesionRange<Periodic, Shifted, Magnitude>(lj, table, c, list, ws, box, g, splitAt(tid), splitAt(tid + 1),
-                                                    n + std::size_t(tid), field, local, localBoundary);
+        const std::size_t b = splitAt(tid), e = splitAt(tid + 1);
+#ifdef PACKFOAM_OPENMP
+        const double t0 = omp_get_wtime();
+#endif
+        cohesionRange<Periodic, Shifted, Magnitude>(lj, table, c, list, ws, box, g, b, e, n + std::size_t(tid), field,
+                                                    local, localBoundary);
+#ifdef PACKFOAM_OPENMP
+        seconds[std::size_t(tid)] = omp_get_wtime() - t0;
+#endif
+        pairs[std::size_t(tid)] = double(list.offset()[e] - list.offset()[b]);
         perThread[std::size_t(tid)] = local;
         boundaryPerThread[std::size_t(tid)] = localBoundary;
     }
+    ws.balance(pairs, seconds);
     for (std::size_t t = 0; t < perThread.size(); ++t)
     {
         s.activePairs += perThread[t].activePairs;

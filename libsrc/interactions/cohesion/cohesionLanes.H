@@ -226,11 +226,14 @@ PACKFOAM_INLINE int cohesionPairsOfPortable(const CohesionLaw& law, const Cohesi
         for (int l = 0; l < used; ++l)
         {
             const std::size_t j = std::size_t(in.partner[kb + l]);
-            scalar* a = A + 4 * (j < end ? j : spare); // a partner beyond `end`: a slot no one reads
-            a[0] -= lanes.fx[l];
-            a[1] -= lanes.fy[l];
-            a[2] -= lanes.fz[l];
-            if constexpr (Magnitude) a[3] -= lanes.magnitude[l];
+            if (j < end) // beyond `end`: another thread's particle
+            {
+                scalar* a = A + 4 * j;
+                a[0] -= lanes.fx[l];
+                a[1] -= lanes.fy[l];
+                a[2] -= lanes.fz[l];
+                if constexpr (Magnitude) a[3] -= lanes.magnitude[l];
+            }
             own.fx[std::size_t(nActive)] = lanes.fx[l]; // branch-free compaction
             own.fy[std::size_t(nActive)] = lanes.fy[l];
             own.fz[std::size_t(nActive)] = lanes.fz[l];
@@ -247,6 +250,67 @@ PACKFOAM_INLINE int cohesionPairsOfPortable(const CohesionLaw& law, const Cohesi
 // mask, and the compaction is `vcompresspd` in a register. The arithmetic is CohesionLaw's,
 // operation for operation (same association, IEEE division and square root), so the bits
 // are the portable path's (tested).
+struct CohesionAvx4
+{
+    __m256d Fx, Fy, Fz, Fm; // force on the first particle (F/r d), |F| (Magnitude only)
+    __m256d force2;
+    __mmask8 inRange;
+};
+
+// Particle i (x, y, z, R broadcast in xi..Ri) against the 4 particles j[0..3] with strengths
+// C[0..used) (both padded past `used`).
+template<bool Shifted, bool Magnitude>
+PACKFOAM_INLINE CohesionAvx4 cohesionAvx4(const CohesionLaw& law, const scalar* P, __m256d xi, __m256d yi, __m256d zi,
+                                          __m256d Ri, const int* j, const scalar* C4, int used)
+{
+    const __m256d one = _mm256_set1_pd(1), zero = _mm256_setzero_pd();
+    const __m256d p0 = _mm256_loadu_pd(P + 4 * std::size_t(j[0]));
+    const __m256d p1 = _mm256_loadu_pd(P + 4 * std::size_t(j[1]));
+    const __m256d p2 = _mm256_loadu_pd(P + 4 * std::size_t(j[2]));
+    const __m256d p3 = _mm256_loadu_pd(P + 4 * std::size_t(j[3]));
+    const __m256d t0 = _mm256_unpacklo_pd(p0, p1), t1 = _mm256_unpackhi_pd(p0, p1); // x0 x1 z0 z1, y0 y1 R0 R1
+    const __m256d t2 = _mm256_unpacklo_pd(p2, p3), t3 = _mm256_unpackhi_pd(p2, p3);
+    const __m256d xj = _mm256_permute2f128_pd(t0, t2, 0x20), zj = _mm256_permute2f128_pd(t0, t2, 0x31);
+    const __m256d yj = _mm256_permute2f128_pd(t1, t3, 0x20), Rj = _mm256_permute2f128_pd(t1, t3, 0x31);
+    const __m256d dx = _mm256_sub_pd(xi, xj), dy = _mm256_sub_pd(yi, yj), dz = _mm256_sub_pd(zi, zj);
+    // squaredLength: x^2 + (y^2 + z^2)
+    const __m256d r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_add_pd(_mm256_mul_pd(dy, dy), _mm256_mul_pd(dz, dz)));
+    const __m256d sumR = _mm256_add_pd(Ri, Rj);
+    const __m256d C = _mm256_maskz_loadu_pd(__mmask8((1u << used) - 1u), C4);
+    const __m256d rc = _mm256_mul_pd(_mm256_set1_pd(law.cutoff), sumR);
+    CohesionAvx4 out;
+    out.inRange = _mm256_cmp_pd_mask(r2, _mm256_mul_pd(sumR, sumR), _CMP_GT_OQ) &
+                  _mm256_cmp_pd_mask(r2, _mm256_mul_pd(rc, rc), _CMP_LT_OQ) & _mm256_cmp_pd_mask(C, zero, _CMP_GT_OQ);
+    const __m256d r2s = _mm256_mask_blend_pd(out.inRange, one, r2);
+    const __m256d sigma2 = _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(law.sigmaFactor2), sumR), sumR);
+    const __m256d x2 = _mm256_div_pd(sigma2, r2s);
+    const __m256d x6 = _mm256_mul_pd(_mm256_mul_pd(x2, x2), x2);
+    __m256d FoverR =
+        _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(C, x6), x2), _mm256_sub_pd(_mm256_mul_pd(_mm256_set1_pd(2), x6), one));
+    if constexpr (Shifted)
+        FoverR = _mm256_sub_pd(FoverR, _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(C, _mm256_set1_pd(law.shiftFactor)), sumR),
+                                                     _mm256_sqrt_pd(r2s)));
+    FoverR = _mm256_maskz_mov_pd(out.inRange, FoverR);
+    out.force2 = _mm256_mul_pd(_mm256_mul_pd(FoverR, FoverR), r2s);
+    out.Fx = _mm256_mul_pd(FoverR, dx);
+    out.Fy = _mm256_mul_pd(FoverR, dy);
+    out.Fz = _mm256_mul_pd(FoverR, dz);
+    out.Fm = zero;
+    if constexpr (Magnitude) out.Fm = _mm256_mul_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), FoverR), _mm256_sqrt_pd(r2s));
+    return out;
+}
+
+// The four lanes as (Fx, Fy, Fz, w) 4-vectors, w from W.
+PACKFOAM_INLINE void transposeLanes(__m256d Fx, __m256d Fy, __m256d Fz, __m256d W, __m256d lane[4])
+{
+    const __m256d a0 = _mm256_unpacklo_pd(Fx, Fy), a1 = _mm256_unpackhi_pd(Fx, Fy); // x0 y0 x2 y2, x1 y1 x3 y3
+    const __m256d b0 = _mm256_unpacklo_pd(Fz, W), b1 = _mm256_unpackhi_pd(Fz, W);
+    lane[0] = _mm256_permute2f128_pd(a0, b0, 0x20);
+    lane[1] = _mm256_permute2f128_pd(a1, b1, 0x20);
+    lane[2] = _mm256_permute2f128_pd(a0, b0, 0x31);
+    lane[3] = _mm256_permute2f128_pd(a1, b1, 0x31);
+}
+
 template<bool Shifted, bool Magnitude>
 PACKFOAM_INLINE int cohesionPairsOfAvx512(const CohesionLaw& law, const CohesionInputs& in, std::size_t i, int k0,
                                           int k1, std::size_t end, std::size_t spare, scalar* A, CohesionLanes& lanes,
@@ -255,76 +319,65 @@ PACKFOAM_INLINE int cohesionPairsOfAvx512(const CohesionLaw& law, const Cohesion
     const scalar* P = in.packed;
     const __m256d xi = _mm256_set1_pd(P[4 * i]), yi = _mm256_set1_pd(P[4 * i + 1]);
     const __m256d zi = _mm256_set1_pd(P[4 * i + 2]), Ri = _mm256_set1_pd(P[4 * i + 3]);
-    const __m256d cutoff = _mm256_set1_pd(law.cutoff), s2f = _mm256_set1_pd(law.sigmaFactor2);
-    const __m256d one = _mm256_set1_pd(1), two = _mm256_set1_pd(2), zero = _mm256_setzero_pd();
-    const __m256d shiftFactor = _mm256_set1_pd(law.shiftFactor);
-    const __m256d signMask = _mm256_set1_pd(-0.0);
     __m256d maxForce2 = _mm256_loadu_pd(lanes.maxForce2);
     __m256d count = _mm256_loadu_pd(lanes.activeCount);
+    const __m256d one = _mm256_set1_pd(1);
     int nActive = 0;
     for (int kb = k0; kb < k1; kb += 4)
     {
         const int used = k1 - kb < 4 ? k1 - kb : 4;
         const int* j = in.partner + kb;
-        const __m256d p0 = _mm256_loadu_pd(P + 4 * std::size_t(j[0]));
-        const __m256d p1 = _mm256_loadu_pd(P + 4 * std::size_t(j[1]));
-        const __m256d p2 = _mm256_loadu_pd(P + 4 * std::size_t(j[2]));
-        const __m256d p3 = _mm256_loadu_pd(P + 4 * std::size_t(j[3]));
-        const __m256d t0 = _mm256_unpacklo_pd(p0, p1), t1 = _mm256_unpackhi_pd(p0, p1); // x0 x1 z0 z1, y0 y1 R0 R1
-        const __m256d t2 = _mm256_unpacklo_pd(p2, p3), t3 = _mm256_unpackhi_pd(p2, p3);
-        const __m256d xj = _mm256_permute2f128_pd(t0, t2, 0x20), zj = _mm256_permute2f128_pd(t0, t2, 0x31);
-        const __m256d yj = _mm256_permute2f128_pd(t1, t3, 0x20), Rj = _mm256_permute2f128_pd(t1, t3, 0x31);
-        const __m256d dx = _mm256_sub_pd(xi, xj), dy = _mm256_sub_pd(yi, yj), dz = _mm256_sub_pd(zi, zj);
-        // squaredLength: x^2 + (y^2 + z^2)
-        const __m256d r2 =
-            _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_add_pd(_mm256_mul_pd(dy, dy), _mm256_mul_pd(dz, dz)));
-        const __m256d sumR = _mm256_add_pd(Ri, Rj);
-        const __mmask8 lanesUsed = __mmask8((1u << used) - 1u);
-        const __m256d C = _mm256_maskz_loadu_pd(lanesUsed, in.strength + kb);
-        const __m256d rc = _mm256_mul_pd(cutoff, sumR);
-        const __mmask8 inRange = _mm256_cmp_pd_mask(r2, _mm256_mul_pd(sumR, sumR), _CMP_GT_OQ) &
-                                 _mm256_cmp_pd_mask(r2, _mm256_mul_pd(rc, rc), _CMP_LT_OQ) &
-                                 _mm256_cmp_pd_mask(C, zero, _CMP_GT_OQ);
-        const __m256d r2s = _mm256_mask_blend_pd(inRange, one, r2);
-        const __m256d sigma2 = _mm256_mul_pd(_mm256_mul_pd(s2f, sumR), sumR);
-        const __m256d x2 = _mm256_div_pd(sigma2, r2s);
-        const __m256d x6 = _mm256_mul_pd(_mm256_mul_pd(x2, x2), x2);
-        __m256d FoverR = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(C, x6), x2),
-                                       _mm256_sub_pd(_mm256_mul_pd(two, x6), one));
-        if constexpr (Shifted)
-            FoverR = _mm256_sub_pd(FoverR, _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(C, shiftFactor), sumR),
-                                                         _mm256_sqrt_pd(r2s)));
-        FoverR = _mm256_maskz_mov_pd(inRange, FoverR);
-        const __m256d force2 = _mm256_mul_pd(_mm256_mul_pd(FoverR, FoverR), r2s);
-        maxForce2 = _mm256_max_pd(maxForce2, force2);
-        count = _mm256_add_pd(count, _mm256_maskz_mov_pd(inRange, one));
-        const __m256d Fx = _mm256_mul_pd(FoverR, dx), Fy = _mm256_mul_pd(FoverR, dy), Fz = _mm256_mul_pd(FoverR, dz);
-        __m256d Fm = zero;
-        if constexpr (Magnitude) Fm = _mm256_mul_pd(_mm256_andnot_pd(signMask, FoverR), _mm256_sqrt_pd(r2s));
-        // The partners' sums: each lane's (Fx, Fy, Fz, |F|) transposed into one 4-vector and
-        // subtracted from the partner's accumulator in one operation (the 4th entry sums -|F|).
+        const CohesionAvx4 f = cohesionAvx4<Shifted, Magnitude>(law, P, xi, yi, zi, Ri, j, in.strength + kb, used);
+        maxForce2 = _mm256_max_pd(maxForce2, f.force2);
+        count = _mm256_add_pd(count, _mm256_maskz_mov_pd(f.inRange, one));
+        // The partners' sums: each lane's (Fx, Fy, Fz, |F|) as one 4-vector, subtracted from
+        // the partner's accumulator in one operation (the 4th entry sums -|F|).
+        __m256d lane[4];
+        transposeLanes(f.Fx, f.Fy, f.Fz, f.Fm, lane);
+        for (int l = 0; l < used; ++l)
         {
-            const __m256d a0 = _mm256_unpacklo_pd(Fx, Fy), a1 = _mm256_unpackhi_pd(Fx, Fy); // x0 y0 x2 y2, x1 y1 x3 y3
-            const __m256d b0 = _mm256_unpacklo_pd(Fz, Fm), b1 = _mm256_unpackhi_pd(Fz, Fm);
-            const __m256d lane[4] = {_mm256_permute2f128_pd(a0, b0, 0x20), _mm256_permute2f128_pd(a1, b1, 0x20),
-                                     _mm256_permute2f128_pd(a0, b0, 0x31), _mm256_permute2f128_pd(a1, b1, 0x31)};
-            for (int l = 0; l < used; ++l)
-            {
-                const std::size_t jl = std::size_t(j[l]);
-                scalar* a = A + 4 * (jl < end ? jl : spare); // beyond `end`: a slot no one reads
-                _mm256_storeu_pd(a, _mm256_sub_pd(_mm256_loadu_pd(a), lane[l]));
-            }
+            const std::size_t jl = std::size_t(j[l]);
+            // A partner beyond `end` is another thread's (a branch: a shared spare slot would
+            // chain every such update through one memory location).
+            if (jl >= end) continue;
+            scalar* a = A + 4 * jl;
+            _mm256_storeu_pd(a, _mm256_sub_pd(_mm256_loadu_pd(a), lane[l]));
         }
-        _mm256_storeu_pd(own.fx.data() + nActive, _mm256_maskz_compress_pd(inRange, Fx));
-        _mm256_storeu_pd(own.fy.data() + nActive, _mm256_maskz_compress_pd(inRange, Fy));
-        _mm256_storeu_pd(own.fz.data() + nActive, _mm256_maskz_compress_pd(inRange, Fz));
-        if constexpr (Magnitude) _mm256_storeu_pd(own.magnitude.data() + nActive, _mm256_maskz_compress_pd(inRange, Fm));
-        nActive += __builtin_popcount(unsigned(inRange));
+        _mm256_storeu_pd(own.fx.data() + nActive, _mm256_maskz_compress_pd(f.inRange, f.Fx));
+        _mm256_storeu_pd(own.fy.data() + nActive, _mm256_maskz_compress_pd(f.inRange, f.Fy));
+        _mm256_storeu_pd(own.fz.data() + nActive, _mm256_maskz_compress_pd(f.inRange, f.Fz));
+        if constexpr (Magnitude)
+            _mm256_storeu_pd(own.magnitude.data() + nActive, _mm256_maskz_compress_pd(f.inRange, f.Fm));
+        nActive += __builtin_popcount(unsigned(f.inRange));
     }
     // The per-lane maxima and counts are order-free (lanes 0-3 of the 8).
     _mm256_storeu_pd(lanes.maxForce2, maxForce2);
     _mm256_storeu_pd(lanes.activeCount, count);
     return nActive;
+}
+
+// Particle p's pairs as the higher index with the `count` owners o[0..count) (ascending, padded
+// with p itself: r = 0, outside the range), strengths C (padded with 0): added to p's
+// accumulator one pair at a time, in that order. The force on p evaluated from p's side is
+// bitwise minus the force on the owner (the separation's components are exact negatives), so
+// this adds what the owner's thread subtracts in the one-thread order.
+template<bool Shifted, bool Magnitude>
+PACKFOAM_INLINE void cohesionReverseOfAvx512(const CohesionLaw& law, const scalar* P, std::size_t p, const int* o,
+                                             const scalar* C, int count, scalar* A)
+{
+    const __m256d xi = _mm256_set1_pd(P[4 * p]), yi = _mm256_set1_pd(P[4 * p + 1]);
+    const __m256d zi = _mm256_set1_pd(P[4 * p + 2]), Ri = _mm256_set1_pd(P[4 * p + 3]);
+    const __m256d signMask = _mm256_set1_pd(-0.0);
+    __m256d acc = _mm256_loadu_pd(A + 4 * p);
+    for (int q = 0; q < count; q += 4)
+    {
+        const int used = count - q < 4 ? count - q : 4;
+        const CohesionAvx4 f = cohesionAvx4<Shifted, Magnitude>(law, P, xi, yi, zi, Ri, o + q, C + q, used);
+        __m256d lane[4];
+        transposeLanes(f.Fx, f.Fy, f.Fz, _mm256_xor_pd(f.Fm, signMask), lane); // w: -|F|
+        for (int l = 0; l < used; ++l) acc = _mm256_add_pd(acc, lane[l]);
+    }
+    _mm256_storeu_pd(A + 4 * p, acc);
 }
 #endif
 
