@@ -84,7 +84,10 @@ cohesion
 EOF
 fi
 end=$(/usr/bin/python3 -c "print(repr($t0 + $steps * $dt))")
-set_() { "$bin/packDict" "$template/system/controlDict" -entry "$1" -set "$2" > /dev/null; }
+set_() { # set an entry, or add it when the case has none
+    "$bin/packDict" "$template/system/controlDict" -entry "$1" -set "$2" > /dev/null 2>&1 ||
+        "$bin/packDict" "$template/system/controlDict" -entry "$1" -add "$2" > /dev/null
+}
 set_ startFrom latestTime
 set_ endTime "$end"
 set_ deltaT "$dt"
@@ -96,7 +99,8 @@ set_ solver/nThreads "$threads"
 set_ solver/reportInterval "$steps"
 
 load1() { cut -d' ' -f1 /proc/loadavg; }
-mpi() { if [ "$threads" = 1 ]; then "$@"; else mpirun -np "$threads" --bind-to none --oversubscribe "$@"; fi; }
+lmpRun=(lmp)
+[ "$threads" = 1 ] || lmpRun=(mpirun -np "$threads" --bind-to none --oversubscribe lmp)
 results=$work/results.txt
 : > "$results"
 echo "dt = $dt s, $steps steps, $reps repetitions, cutoff $cutoff, k $interval, $threads thread(s)/rank(s), $n particles"
@@ -109,7 +113,7 @@ for rep in $(seq 1 "$reps"); do
         { tail "$run/log.packFoam"; exit 1; }
     echo "packFoam $rep $(cat "$run/time.txt") $l" | tee -a "$results"
     l=$(load1)
-    (cd "$work/lammps" && /usr/bin/time -f "%e %U %S" -o time.txt mpi lmp -var dir . -var steps "$steps" -var dt "$dt" \
+    (cd "$work/lammps" && /usr/bin/time -f "%e %U %S" -o time.txt "${lmpRun[@]}" -var dir . -var steps "$steps" -var dt "$dt" \
          -in "$lammpsIn" -log lammps.log -screen none) || { tail "$work/lammps/lammps.log"; exit 1; }
     echo "LAMMPS $rep $(cat "$work/lammps/time.txt") $l" | tee -a "$results"
 done

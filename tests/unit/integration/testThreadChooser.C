@@ -49,24 +49,35 @@ TEST(ThreadChooser, FollowsTheLoad)
     EXPECT_EQ(c.chosen(), 2);
     const std::vector<int> after = drive(c, 2000, loadAt, 2000);
     EXPECT_EQ(c.chosen(), 1);
-    // It found out within one probe interval and a probe.
+    // It found out at once (its own calls slowed down), within a few probes.
     long slowCalls = 0;
     for (std::size_t k = 0; k < after.size(); ++k)
         if (after[k] == 2) ++slowCalls;
-    EXPECT_LE(slowCalls, ThreadChooser::probeInterval + 3 * ThreadChooser::probeLength);
-    // And back when the other process ends.
+    EXPECT_LE(slowCalls, 4 * ThreadChooser::probeLength);
+    // And back when the other process ends (at the next probe: within the longest interval).
     const auto idleAgain = [](int t, int) { return t == 2 ? 0.6e-3 : 1e-3; };
-    drive(c, 1000, idleAgain, 4000);
+    drive(c, ThreadChooser::maxProbeInterval + 2 * ThreadChooser::probeLength, idleAgain, 4000);
     EXPECT_EQ(c.chosen(), 2);
 }
 
 TEST(ThreadChooser, SmallDifferencesAndNoiseDoNotSwitch)
 {
     ThreadChooser c(2);
-    // 2 threads 2 % slower (inside the margin) with an outlier every 7th call.
-    const auto close = [](int t, int k) { return (t == 2 ? 1.02e-3 : 1e-3) * (k % 7 == 0 ? 5 : 1); };
+    // 2 threads 2 % slower (inside the margin), both with +-1.5 % jitter.
+    const auto close = [](int t, int k) { return (t == 2 ? 1.02e-3 : 1e-3) * (1 + 0.015 * ((k * 7919) % 3 - 1)); };
     drive(c, 3000, close);
     EXPECT_EQ(c.chosen(), 2);
+}
+
+TEST(ThreadChooser, SeesTheSlowCallsOfALoadedMachine)
+{
+    ThreadChooser c(2);
+    // Another process on the second core: 2 threads are fast (0.6) in most calls and 10x slow
+    // whenever the second thread waits for that core (3 calls in 8). The median says 2, the
+    // run pays the mean: 1 thread.
+    const auto loaded = [](int t, int k) { return t == 1 ? 1e-3 : (k % 8 < 3 ? 6e-3 : 0.6e-3); };
+    drive(c, 2000, loaded);
+    EXPECT_EQ(c.chosen(), 1);
 }
 
 TEST(ThreadChooser, FixedAndSingleThreadNeverProbe)
