@@ -66,9 +66,9 @@ public:
         if (cohesion)
         {
             cohesion_ = std::make_unique<CohesionSetup>(*cohesion);
-            StepperSettings cs = settings;
-            cs.skin = cohesion->model.skin;
-            cohesionList_ = std::make_unique<NeighbourList>(chooseSkin(cs, cloud), cohesion->model.cutoff, false);
+            const scalar skin = cohesion->model.skin > 0 ? cohesion->model.skin
+                                                         : cohesion->model.defaultSkin(smallestRadius(cloud));
+            cohesionList_ = std::make_unique<NeighbourList>(skin, cohesion->model.cutoff, false);
         }
     }
 

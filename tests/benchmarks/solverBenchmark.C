@@ -67,6 +67,7 @@
 //   PACKFOAM_BENCH_COHESION  (or --cohesion=) the configurations, "c:k" separated by commas
 //                            (default "3:1,3:10,2:1,2:10,1.5:1,1.5:10"); "none": no cohesion scenes
 //   PACKFOAM_BENCH_BOND      (or --bond=) the bond number (default 1)
+//   PACKFOAM_BENCH_COHSKIN   (or --cohskin=) the cohesion list skin [m] (default: LennardJonesGap::defaultSkin)
 //   PACKFOAM_BENCH_FORCES    (or --forces=) a file prefix: before benchmarking, write
 //                            <prefix><scene>.dat, the forces at step 0 of every particle with the
 //                            first configuration (contact + gravity, cohesion, total; by origId),
@@ -333,6 +334,7 @@ struct CohesionConfig
 };
 
 scalar bondNumber = 1;
+scalar cohesionSkinOption = 0; // --cohskin= [m]
 
 // The Eq 9 setup of the benchmark: every species pair (and species-wall, unused: walls off)
 // at bondNumber Bo, the given cutoff and update interval, impulse mode, default skin.
@@ -343,6 +345,7 @@ CohesionSetup cohesionSetup(const CohesionConfig& cfg)
     cs.model.updateInterval = cfg.k;
     cs.model.updateMode = LennardJonesGap::UpdateMode::impulse;
     cs.model.walls = false;
+    cs.model.skin = cohesionSkinOption; // 0: the default (LennardJonesGap::defaultSkin)
     const int nTypes = int(setup.interactions->materials().size());
     CohesionCoefficients cc;
     cc.byBondNumber = true;
@@ -353,12 +356,10 @@ CohesionSetup cohesionSetup(const CohesionConfig& cfg)
     return cs;
 }
 
-// The cohesion list's skin as the Stepper chooses it (skin 0: 0.1 x the smallest diameter).
+// The cohesion list's skin as the Stepper chooses it (skin 0: LennardJonesGap::defaultSkin).
 scalar cohesionSkin(const CohesionSetup& cs, const ParticleCloud& c)
 {
-    if (cs.model.skin > 0) return cs.model.skin;
-    const scalar rmin = smallestRadius(c);
-    return 0.2 * rmin;
+    return cs.model.skin > 0 ? cs.model.skin : cs.model.defaultSkin(smallestRadius(c));
 }
 
 // cohStep/: Stepper<Model>::step with cohesion, as packFoam runs it.
@@ -599,6 +600,8 @@ int main(int argc, char** argv)
     const std::string steps = option(argc, argv, "steps", "PACKFOAM_BENCH_STEPS");
     const std::string cohesionSpec = option(argc, argv, "cohesion", "PACKFOAM_BENCH_COHESION");
     const std::string bond = option(argc, argv, "bond", "PACKFOAM_BENCH_BOND");
+    const std::string cohSkin = option(argc, argv, "cohskin", "PACKFOAM_BENCH_COHSKIN");
+    if (!cohSkin.empty()) cohesionSkinOption = std::stod(cohSkin);
     const std::string forcesPrefix = option(argc, argv, "forces", "PACKFOAM_BENCH_FORCES");
     if (caseDir.empty()) caseDir = std::string(PACKFOAM_SOURCE_DIR) + "/tutorials/packFoam/binarySettling";
     if (!steps.empty()) setup.steps = std::stol(steps);

@@ -18,7 +18,7 @@ void LennardJonesGap::readSettings(const Dictionary& d)
                                "contact (Eq 9), so it never adds to |Fn| in the Coulomb limit (the paper's choice); "
                                "see doc/cohesion.md");
     skin = d.getDimensionedOrDefault<scalar>("skin", dimLength, 0);
-    if (skin < 0) d.fail("skin", "the cohesion list skin must be >= 0 (0: 0.1 x the smallest diameter)");
+    if (skin < 0) d.fail("skin", "the cohesion list skin must be >= 0 (0: 0.1 x the smallest diameter x min(updateInterval, 5))");
     updateInterval = d.getOrDefault<int>("updateInterval", 1);
     if (updateInterval < 1) d.fail("updateInterval", "updateInterval (steps between cohesion evaluations) must be >= 1");
     const std::string um = d.getWordOrDefault("updateMode", {"impulse", "held"}, "impulse");
