@@ -55,6 +55,7 @@ struct BoundPairRun
     long contactSteps = 0;
     scalar minR = 1, maxR = 0;
     std::vector<vector> x;
+    scalar dt = 0, wellPeriod = 0; // the step and 2 pi sqrt(m_eff / (72 eps / (Ri + Rj)^2))
 };
 
 BoundPairRun boundPair(int interval, LennardJonesGap::UpdateMode mode, int steps)
@@ -77,6 +78,8 @@ BoundPairRun boundPair(int interval, LennardJonesGap::UpdateMode mode, int steps
     s.initialise(c, 0, dt, false);
     const scalar E0 = totalEnergy(c, k, cs.model, eps);
     BoundPairRun out;
+    out.dt = dt;
+    out.wellPeriod = 2 * pi * std::sqrt(mEff / LennardJonesGap::contactStiffness(R1 + R2, eps));
     for (int n = 0; n < steps; ++n)
     {
         const auto stats = s.step(c, dt);
@@ -255,5 +258,30 @@ TEST(CohesionDynamics, RestartIsBitwiseIdenticalWithCohesion)
             EXPECT_EQ(saved.U(), full.U());
             EXPECT_GT(r.lastCohesionStatistics().activePairs, 10);
         }
+    }
+}
+
+TEST(CohesionDynamics, UpdateIntervalKeepsTheBoundPairsEnergyInImpulseMode)
+{
+    // The elastic bound pair (damping off, frictionless) over 60000 steps at k = 1, 2, 5, 10,
+    // 20, 50. impulse (r-RESPA) is symplectic: the energy error stays bounded and the pair
+    // comes back to its turning point (r = 1.3 (Ri + Rj)) at every k; held is not: it gains
+    // energy, so the turning point moves out with k. The numbers are in doc/cohesion.md.
+    const BoundPairRun ref = boundPair(1, LennardJonesGap::UpdateMode::impulse, 60000);
+    std::printf("dt %.3e s, well period %.3e s = %.0f steps; k = 1: worst %.2e\n", ref.dt, ref.wellPeriod,
+                ref.wellPeriod / ref.dt, ref.worstRelative);
+    scalar previousHeld = ref.maxR;
+    for (int k : {2, 5, 10, 20, 50})
+    {
+        const BoundPairRun impulse = boundPair(k, LennardJonesGap::UpdateMode::impulse, 60000);
+        const BoundPairRun held = boundPair(k, LennardJonesGap::UpdateMode::held, 60000);
+        std::printf("k %2d: worst |E - E0| / eps impulse %.2e held %.2e; turning point / (Ri + Rj) impulse %.4f "
+                    "held %.4f\n", k, impulse.worstRelative, held.worstRelative, impulse.maxR, held.maxR);
+        EXPECT_LT(impulse.worstRelative, 1e-2) << "k " << k;
+        EXPECT_NEAR(impulse.maxR, ref.maxR, 1e-3) << "k " << k;
+        EXPECT_GT(impulse.contactSteps, 100);
+        EXPECT_GT(held.maxR, previousHeld) << "k " << k; // held gains energy, more with k
+        EXPECT_GT(held.worstRelative, impulse.worstRelative) << "k " << k;
+        previousHeld = held.maxR;
     }
 }
