@@ -15,21 +15,24 @@
 //   - The per-pair sums of |F| (`magnitude`, one square root per pair) are computed only
 //     when asked for: a function object's sample, never the dynamics.
 //
-// Order of summation (bitwise reproducibility, as in contactForces.H): each particle's
-// cohesive force starts at zero and receives its pairs as the higher index (ascending
-// partner), then as the lower index (ascending partner), then its walls (ascending face).
-// A lane outside the gap range adds an exact zero, which changes no sum, so the result does
-// not depend on which out-of-range pairs the list happens to hold (a restart's fresh list
-// sums as the uninterrupted run's older one).
-// Threads: thread t owns a contiguous range [b, e) of particles (equal shares of the listed
-// pairs). It first gives each of its particles the pairs it has as the higher index with a
-// lower particle outside the range (i < b, ascending i: the reverse list), then runs its
-// own particles in order, adding each pair to both ends when both are its own and to the
-// lower end only when the partner is beyond e (the partner's thread adds it, at its start).
-// So no thread writes another's particles, no barrier or per-pair scratch is needed, every
-// particle sums in the serial order, and any thread count gives the serial bits. The price:
-// a pair across a range boundary is evaluated by both threads (cohesionBoundaryPairs
-// counts them).
+// Order of summation (bitwise reproducibility, as in contactForces.H): a particle's cohesive
+// force is
+//   (its pairs as the higher index, one at a time in ascending order of the lower particle)
+//   + (its pairs as the lower index that lie in the gap range, in ascending partner order,
+//      compacted and summed in four interleaved partial sums: interleavedSum)
+//   + (its walls, one at a time by face).
+// A pair outside the gap range adds an exact zero to the first sum and takes no place in the
+// second, so the result does not depend on which out-of-range pairs the list happens to hold
+// (a restart's fresh list sums as the uninterrupted run's older one).
+// Threads: thread t owns a contiguous range [b, e) of particles (shares of the listed pairs
+// balanced by the threads' measured times, CohesionWorkspace::balance). It first gives each of
+// its particles the pairs it has as the higher index with a lower particle before the range
+// (i < b, ascending i: the reverse list), then runs its own particles in order, adding each
+// pair to both ends when both are its own and to the lower end only when the partner is
+// beyond e (the partner's thread adds it, at its start). So no thread writes another's
+// particles, no barrier or per-pair scratch is needed, every particle sums in the order
+// above, and any thread count gives the one-thread bits. The price: a pair across a range
+// boundary is evaluated by both threads (CohesionWorkspace::boundaryPairs counts them).
 // The result is a separate per-particle array (the stepper adds it to the contact forces in
 // one operation, so any thread count gives identical bits).
 #pragma once
@@ -65,7 +68,7 @@ struct CohesionWorkspace
     std::vector<int> partner; // the list's partners (padded copy)
     std::vector<int> owner;
     std::vector<scalar> packed; // x, y, z, R per particle (the pass's own copy, cohesionLanes.H)
-    std::vector<scalar> accumulator; // Fx, Fy, Fz, -sum |F| per particle, then a spare slot per thread
+    std::vector<scalar> accumulator; // Fx, Fy, Fz, -sum |F| per particle
     std::uint64_t stamp = 0; // NeighbourList::buildStamp() they were computed for
     scalar g = -1;           // and |g|
     long boundaryPairs = 0;  // pairs evaluated twice by the last threaded pass
@@ -170,7 +173,7 @@ inline void addWallCohesion(const LennardJonesGap& lj, const CohesionTable& tabl
 template<bool Periodic, bool Shifted, bool Magnitude>
 void cohesionRange(const LennardJonesGap& lj, const CohesionTable& table, const ParticleCloud& c,
                    const NeighbourList& list, CohesionWorkspace& ws, const Box& box, scalar g, std::size_t begin,
-                   std::size_t end, std::size_t spare, CohesionField& field, CohesionStatistics& st, long& boundary)
+                   std::size_t end, CohesionField& field, CohesionStatistics& st, long& boundary)
 {
     const CohesionLaw law(lj);
     const vector* x = c.position().data();
@@ -179,7 +182,7 @@ void cohesionRange(const LennardJonesGap& lj, const CohesionTable& table, const 
     const vector* shift = Periodic ? list.shift().data() : nullptr;
     const scalar* strength = ws.strength.data();
     const int* lanePartner = ws.partner.data();
-    // The pass's accumulators, 4 per particle, and this thread's spare slot (cohesionLanes.H).
+    // The pass's accumulators, 4 per particle (cohesionLanes.H).
     scalar* A = ws.accumulator.data();
     scalar maxF2 = 0;
     long active = 0;
@@ -244,8 +247,7 @@ void cohesionRange(const LennardJonesGap& lj, const CohesionTable& table, const 
     {
         const int k0 = offset[i], k1 = offset[i + 1];
         if (k0 == k1) continue;
-        const int nActive = cohesionPairsOf<Periodic, Shifted, Magnitude>(law, in, i, k0, k1, end, spare, A,
-                                                                          lanes, own);
+        const int nActive = cohesionPairsOf<Periodic, Shifted, Magnitude>(law, in, i, k0, k1, end, A, lanes, own);
         A[4 * i] += interleavedSum(own.fx.data(), nActive);
         A[4 * i + 1] += interleavedSum(own.fy.data(), nActive);
         A[4 * i + 2] += interleavedSum(own.fz.data(), nActive);
@@ -284,11 +286,10 @@ CohesionStatistics cohesionPass(const LennardJonesGap& lj, const CohesionTable& 
     CohesionStatistics s;
     long boundary = 0;
     packPositions(c.position(), c.radius(), ws.packed);
-    // Per particle, then one spare slot per thread (cohesionLanes.H).
-    ws.accumulator.assign(4 * (n + std::size_t(std::max(1, nThreads))), 0);
+    ws.accumulator.assign(4 * n, 0);
     if (nThreads <= 1)
     {
-        cohesionRange<Periodic, Shifted, Magnitude>(lj, table, c, list, ws, box, g, 0, n, n, field, s, boundary);
+        cohesionRange<Periodic, Shifted, Magnitude>(lj, table, c, list, ws, box, g, 0, n, field, s, boundary);
         ws.boundaryPairs = 0;
         return s;
     }
@@ -320,8 +321,7 @@ CohesionStatistics cohesionPass(const LennardJonesGap& lj, const CohesionTable& 
 #ifdef PACKFOAM_OPENMP
         const double t0 = omp_get_wtime();
 #endif
-        cohesionRange<Periodic, Shifted, Magnitude>(lj, table, c, list, ws, box, g, b, e, n + std::size_t(tid), field,
-                                                    local, localBoundary);
+        cohesionRange<Periodic, Shifted, Magnitude>(lj, table, c, list, ws, box, g, b, e, field, local, localBoundary);
 #ifdef PACKFOAM_OPENMP
         seconds[std::size_t(tid)] = omp_get_wtime() - t0;
 #endif

@@ -208,13 +208,12 @@ struct CohesionCompacted
 
 // Pairs [k0, k1) of particle i: each partner j < end gets -F at once in its accumulator
 // A[4 j .. 4 j + 3] = (Fx, Fy, Fz, -sum |F|) (its sum runs one pair at a time, in ascending
-// owner order); the thread's spare slot A[4 spare ..] takes the writes for partners beyond
-// `end` (another thread's) and is never read. The
+// owner order); a partner beyond `end` is another thread's and is skipped. The
 // pairs in the gap range are compacted into `own` for i's sum. Returns their number.
 // Portable: the vectorised lanes above.
 template<bool Periodic, bool Shifted, bool Magnitude>
 PACKFOAM_INLINE int cohesionPairsOfPortable(const CohesionLaw& law, const CohesionInputs& in, std::size_t i, int k0,
-                                            int k1, std::size_t end, std::size_t spare, scalar* A, CohesionLanes& lanes,
+                                            int k1, std::size_t end, scalar* A, CohesionLanes& lanes,
                                             CohesionCompacted& own)
 {
     int nActive = 0;
@@ -313,7 +312,7 @@ PACKFOAM_INLINE void transposeLanes(__m256d Fx, __m256d Fy, __m256d Fz, __m256d 
 
 template<bool Shifted, bool Magnitude>
 PACKFOAM_INLINE int cohesionPairsOfAvx512(const CohesionLaw& law, const CohesionInputs& in, std::size_t i, int k0,
-                                          int k1, std::size_t end, std::size_t spare, scalar* A, CohesionLanes& lanes,
+                                          int k1, std::size_t end, scalar* A, CohesionLanes& lanes,
                                           CohesionCompacted& own)
 {
     const scalar* P = in.packed;
@@ -383,13 +382,12 @@ PACKFOAM_INLINE void cohesionReverseOfAvx512(const CohesionLaw& law, const scala
 
 template<bool Periodic, bool Shifted, bool Magnitude>
 PACKFOAM_INLINE int cohesionPairsOf(const CohesionLaw& law, const CohesionInputs& in, std::size_t i, int k0, int k1,
-                                    std::size_t end, std::size_t spare, scalar* A, CohesionLanes& lanes,
-                                    CohesionCompacted& own)
+                                    std::size_t end, scalar* A, CohesionLanes& lanes, CohesionCompacted& own)
 {
 #ifdef PACKFOAM_COHESION_AVX512
-    if constexpr (!Periodic) return cohesionPairsOfAvx512<Shifted, Magnitude>(law, in, i, k0, k1, end, spare, A, lanes, own);
+    if constexpr (!Periodic) return cohesionPairsOfAvx512<Shifted, Magnitude>(law, in, i, k0, k1, end, A, lanes, own);
 #endif
-    return cohesionPairsOfPortable<Periodic, Shifted, Magnitude>(law, in, i, k0, k1, end, spare, A, lanes, own);
+    return cohesionPairsOfPortable<Periodic, Shifted, Magnitude>(law, in, i, k0, k1, end, A, lanes, own);
 }
 
 } // namespace packFoam

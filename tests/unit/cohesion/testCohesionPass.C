@@ -306,7 +306,7 @@ TEST(CohesionPass, VectorKernelGivesThePortableBits)
         const std::size_t n = s.cloud.size();
         const CohesionInputs in{s.cloud.position().data(), s.cloud.radius().data(), ws.packed.data(),
                                 ws.partner.data(), nullptr, ws.strength.data()};
-        std::vector<scalar> A(4 * (n + 1), 0), B(4 * (n + 1), 0);
+        std::vector<scalar> A(4 * n, 0), B(4 * n, 0);
         CohesionCompacted ownA(std::size_t(ws.maxPairs)), ownB(std::size_t(ws.maxPairs));
         CohesionLanes lanesA, lanesB;
         for (int l = 0; l < cohesionLaneCount; ++l)
@@ -317,8 +317,8 @@ TEST(CohesionPass, VectorKernelGivesThePortableBits)
             for (std::size_t i = 0; i < n; ++i)
             {
                 const int k0 = list.offset()[i], k1 = list.offset()[i + 1];
-                const int a = cohesionPairsOfPortable<false, S, true>(cl, in, i, k0, k1, n, n, A.data(), lanesA, ownA);
-                const int b = cohesionPairsOfAvx512<S, true>(cl, in, i, k0, k1, n, n, B.data(), lanesB, ownB);
+                const int a = cohesionPairsOfPortable<false, S, true>(cl, in, i, k0, k1, n, A.data(), lanesA, ownA);
+                const int b = cohesionPairsOfAvx512<S, true>(cl, in, i, k0, k1, n, B.data(), lanesB, ownB);
                 ASSERT_EQ(a, b) << "particle " << i;
                 for (std::size_t q = 0; q < std::size_t(a); ++q)
                 {
